@@ -18,8 +18,13 @@ Simulation::Simulation(const Problem& problem) : problem_(problem), state_(probl
   std::vector<bool> solid(problem_.materials.size(), false);
   for (std::size_t k = 1; k < solid.size(); ++k) {
     solid[k] = problem_.materials[k].strength.has_value();
-    if (solid[k] && !state_.mat[k].has_strength())
-      state_.mat[k].enable_strength(problem_.mesh.cell_count());
+    MaterialState& ms = state_.mat[k];
+    if (solid[k] && !ms.has_strength()) ms.enable_strength(problem_.mesh.cell_count());
+    // Porous solids start on the virgin intermediate surface, rho_i = rho0.
+    if (solid[k] && problem_.materials[k].porosity)
+      for (std::size_t c = 0; c < ms.rho_i.size(); ++c)
+        if (ms.vf[c] > 0.0 && ms.rho_i[c] <= 0.0)
+          ms.rho_i[c] = problem_.materials[k].porosity->rho0;
   }
   if (problem_.mesh.axisymmetric() && problem_.numerics.rz_area_weighted &&
       std::find(solid.begin(), solid.end(), true) != solid.end())
@@ -49,7 +54,8 @@ void Simulation::prepare_state() {
     fill_cell_ghosts(m, bc, state_.mat[k].sie);
     if (!state_.mat[k].has_strength()) continue;
     MaterialState& ms = state_.mat[k];
-    for (auto* a : {&ms.sxx, &ms.syy, &ms.eps_p, &ms.damage}) fill_cell_ghosts(m, bc, *a);
+    for (auto* a : {&ms.sxx, &ms.syy, &ms.eps_p, &ms.damage, &ms.rho_i})
+      fill_cell_ghosts(m, bc, *a);
     fill_cell_ghosts(m, bc, ms.sxy, true, true);  // shear flips sign in a mirror
   }
   update_material_eos(problem_.materials, m, state_);

@@ -40,7 +40,7 @@ struct Workspace {
   struct PerMaterial {
     std::vector<double> sie_half, rho_half, p_half;
     std::vector<double> f_vol, f_mass, f_energy;
-    std::vector<double> f_sxx, f_syy, f_sxy, f_eps, f_dmg;
+    std::vector<double> f_sxx, f_syy, f_sxy, f_eps, f_dmg, f_rhoi;
     // Solids: the half-step deviator (predictor) that drives the nodes and does the work.
     std::vector<double> sxx_half, syy_half, sxy_half;
   };
@@ -63,7 +63,8 @@ struct Workspace {
       for (auto* a : {&m.f_vol, &m.f_mass, &m.f_energy}) a->assign(nn, 0.0);
       if (!solid[k]) continue;
       has_strength = true;
-      for (auto* a : {&m.f_sxx, &m.f_syy, &m.f_sxy, &m.f_eps, &m.f_dmg}) a->assign(nn, 0.0);
+      for (auto* a : {&m.f_sxx, &m.f_syy, &m.f_sxy, &m.f_eps, &m.f_dmg, &m.f_rhoi})
+        a->assign(nn, 0.0);
       for (auto* a : {&m.sxx_half, &m.syy_half, &m.sxy_half}) a->assign(nc, 0.0);
     }
     if (has_strength)

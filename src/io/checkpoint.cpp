@@ -13,19 +13,20 @@
 namespace crater::io {
 
 namespace {
-constexpr long long kFormat = 1;
+constexpr long long kFormat = 2;  // 2: the porous rho_i joined the solid arrays
 
 // The solid-state arrays of a material, by dataset name.
 // (MS is MaterialState or const MaterialState.)
 template <class MS>
 auto solid_arrays(MS& ms) {
   using Ptr = decltype(&ms.sxx);
-  return std::array<std::pair<const char*, Ptr>, 6>{{{"sxx", &ms.sxx},
+  return std::array<std::pair<const char*, Ptr>, 7>{{{"sxx", &ms.sxx},
                                                      {"syy", &ms.syy},
                                                      {"sxy", &ms.sxy},
                                                      {"eps_p", &ms.eps_p},
                                                      {"eps_rate", &ms.eps_rate},
-                                                     {"damage", &ms.damage}}};
+                                                     {"damage", &ms.damage},
+                                                     {"rho_i", &ms.rho_i}}};
 }
 
 std::vector<double> totals_vector(const ConservedTotals& t) {

@@ -133,6 +133,11 @@ void SnapshotWriter::build_standard_fields(const std::vector<Material>& material
     per_material(m, "plastic_strain_rate", "1/s", [](const MaterialState& ms, std::size_t c) {
       return ms.has_strength() ? ms.eps_rate[c] : 0.0;
     });
+    // Porous solids: the POREQST intermediate-surface density (rho0 virgin, rho_s compacted).
+    if (materials[m].porosity)
+      per_material(m, "intermediate_density", "kg/m^3", [](const MaterialState& ms, std::size_t c) {
+        return ms.has_strength() ? ms.rho_i[c] : 0.0;
+      });
   }
 }
 

@@ -3,12 +3,40 @@
 #include <algorithm>
 #include <cmath>
 
+#include "lagrange/material_response.hpp"
+
 namespace crater {
+
+namespace {
+
+// POREQST materials: the figure-4 tests, keeping the new intermediate surface and, on tension
+// beyond the re-opening curve, the failure (cavitation: pressure and deviator to zero, damage 1).
+void update_porous(const Material& mat, MaterialState& ms, long n) {
+#pragma omp parallel for schedule(static)
+  for (long c = 0; c < n; ++c) {
+    if (ms.vf[c] <= 0.0) continue;
+    const porosity::Result r =
+        porous_response(mat, ms, static_cast<std::size_t>(c), ms.rho[c], ms.sie[c]);
+    ms.p[c] = r.p;
+    ms.c2[c] = r.c2;
+    ms.rho_i[c] = r.rho_i;
+    if (r.branch == porosity::Branch::failed) {
+      ms.damage[c] = 1.0;
+      ms.sxx[c] = ms.syy[c] = ms.sxy[c] = 0.0;
+    }
+  }
+}
+
+}  // namespace
 
 void update_material_eos(const std::vector<Material>& materials, const Mesh& mesh, State& s) {
   const auto n = static_cast<long>(mesh.cell_count());
   for (std::size_t m = 1; m < materials.size(); ++m) {
     MaterialState& ms = s.mat[m];
+    if (materials[m].porosity && ms.has_strength()) {
+      update_porous(materials[m], ms, n);
+      continue;
+    }
     const bool damaged = ms.has_strength();
     std::visit(
         [&](const auto& eos) {
@@ -29,8 +57,16 @@ void material_pressure(const Material& mat, const MaterialState& ms, const std::
                        const std::vector<double>& sie, const Mesh& mesh,
                        std::vector<double>& p_out) {
   const auto& vf = ms.vf;
-  const bool damaged = ms.has_strength();
   const auto n = static_cast<long>(mesh.cell_count());
+  if (mat.porosity && ms.has_strength()) {
+#pragma omp parallel for schedule(static)
+    for (long c = 0; c < n; ++c) {
+      if (vf[c] <= 0.0) continue;
+      p_out[c] = porous_response(mat, ms, static_cast<std::size_t>(c), rho[c], sie[c]).p;
+    }
+    return;
+  }
+  const bool damaged = ms.has_strength();
   std::visit(
       [&](const auto& eos) {
 #pragma omp parallel for schedule(static)
@@ -58,12 +94,8 @@ void update_mixture(const std::vector<Material>& materials, const Mesh& mesh, St
       // Solids: the longitudinal sound speed, c^2 + 4 G / (3 rho) (DESIGN §3 time step).
       double cl2 = ms.c2[c];
       if (materials[m].strength && ms.rho[c] > 0.0) {
-        strength::StrengthState st;
-        st.eps_p = ms.has_strength() ? ms.eps_p[c] : 0.0;  // setup runs before they exist
-        st.p = ms.p[c];
-        st.sie = ms.sie[c];
-        st.T = eos::temperature(materials[m].eos, ms.rho[c], ms.sie[c]);
-        cl2 += 4.0 * strength::shear_modulus(*materials[m].strength, st) / (3.0 * ms.rho[c]);
+        const double G = material_shear_modulus(materials[m], ms, static_cast<std::size_t>(c));
+        cl2 += 4.0 * G / (3.0 * ms.rho[c]);
       }
       c2 = std::max(c2, cl2);
     }

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <array>
 
+#include "lagrange/material_response.hpp"
+
 namespace crater {
 
 namespace {
@@ -20,7 +22,7 @@ void expand_into_void(const Problem& pb, State& s, std::size_t c, double V, doub
   for (std::size_t k = 1; k < nmat; ++k) {
     const MaterialState& ms = s.mat[k];
     if (ms.vf[c] <= 0.0) continue;
-    const eos::Point pt = eos::evaluate(pb.materials[k].eos, ms.rho[c], ms.sie[c]);
+    const eos::Point pt = material_response(pb.materials[k], ms, c, ms.rho[c], ms.sie[c]);
     if (pt.p <= 0.0) continue;
     const double vm = ms.vf[c] * V;
     dv[k] = std::min(vm * pt.p / std::max(ms.rho[c] * pt.c2, 1e-30), cap * vm);
@@ -64,7 +66,7 @@ void relax_pressures(const Problem& pb, State& s, const Workspace& ws) {
       for (std::size_t k = 1; k < nmat; ++k) {
         MaterialState& ms = s.mat[k];
         if (ms.vf[c] <= 0.0) continue;
-        const eos::Point pt = eos::evaluate(pb.materials[k].eos, ms.rho[c], ms.sie[c]);
+        const eos::Point pt = material_response(pb.materials[k], ms, c, ms.rho[c], ms.sie[c]);
         p[k] = pt.p;
         K[k] = std::max(ms.rho[c] * pt.c2, 1e-30);
         sw += ms.vf[c] / K[k];

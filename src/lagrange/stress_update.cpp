@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "lagrange/material_response.hpp"
 #include "materials/strength/radial_return.hpp"
 #include "state/boundary.hpp"
 
@@ -32,17 +33,6 @@ inline Kinematics kinematics(const Mesh& m, int i, int j, const double (&u)[2][2
   k.rate =
       std::sqrt(2.0 / 3.0 * (k.dxx * k.dxx + k.dyy * k.dyy + k.dzz * k.dzz + 2.0 * k.dxy * k.dxy));
   return k;
-}
-
-inline strength::StrengthState local_state(const Material& mat, const MaterialState& ms,
-                                           std::size_t c, double rate) {
-  strength::StrengthState st;
-  st.eps_p = ms.eps_p[c];
-  st.eps_rate = rate;
-  st.p = ms.p[c];
-  st.sie = ms.sie[c];
-  st.T = eos::temperature(mat.eos, ms.rho[c], ms.sie[c]);
-  return st;
 }
 
 // Hypo-elastic trial step over dt with the Jaumann rotation, then radial return to Y
@@ -81,11 +71,9 @@ void update_stresses(const Problem& pb, State& s, const Workspace& ws, double dt
         v[a][b] = 0.5 * (s.v[n] + ws.v1[n]);
       }
     const Kinematics kin = kinematics(m, i, j, u, v);
-    const strength::StrengthState st = local_state(mat, ms, c, kin.rate);
-    const double G = strength::shear_modulus(*mat.strength, st);
-    const double Y = strength::yield_stress(*mat.strength, st);
+    const Moduli md = material_moduli(mat, ms, c, kin.rate);
     strength::StressDeviator dev{ms.sxx[c], ms.syy[c], ms.sxy[c]};
-    ms.eps_p[c] += trial_and_return(G, Y, kin, dt, dev).deps_p;
+    ms.eps_p[c] += trial_and_return(md.G, md.Y, kin, dt, dev).deps_p;
     ms.eps_rate[c] = kin.rate;
     // Damage: failure above the spall strength; failed material keeps no tension.
     const bool tension_failure =
@@ -113,10 +101,9 @@ void cell_deviators(const Problem& pb, State& s, Workspace& ws, double dt) {
         v[a][b] = s.v[m.node(i + a, j + b)];
       }
     const Kinematics kin = kinematics(m, i, j, u, v);
-    const strength::StrengthState st = local_state(mat, ms, c, kin.rate);
+    const Moduli md = material_moduli(mat, ms, c, kin.rate);
     strength::StressDeviator dev{ms.sxx[c], ms.syy[c], ms.sxy[c]};
-    trial_and_return(strength::shear_modulus(*mat.strength, st),
-                     strength::yield_stress(*mat.strength, st), kin, 0.5 * dt, dev);
+    trial_and_return(md.G, md.Y, kin, 0.5 * dt, dev);
     if (is_failed(ms.damage[c]) && ms.p[c] <= 0.0) dev = {};
     ws.mat[k].sxx_half[c] = dev.xx;
     ws.mat[k].syy_half[c] = dev.yy;

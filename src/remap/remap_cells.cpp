@@ -126,7 +126,8 @@ void remap_cells(Direction dir, bool last, const Problem& pb, State& s, Workspac
     }
     MaterialState& ms = s.mat[k];
     if (!ms.has_strength()) continue;
-    for (auto* a : {&ms.sxx, &ms.syy, &ms.eps_p, &ms.damage}) fill_cell_ghosts(m, bc, *a);
+    for (auto* a : {&ms.sxx, &ms.syy, &ms.eps_p, &ms.damage, &ms.rho_i})
+      fill_cell_ghosts(m, bc, *a);
     fill_cell_ghosts(m, bc, ms.sxy, true, true);
   }
   fill_cell_ghosts(m, bc, ws.vol_pre);
@@ -160,7 +161,7 @@ void remap_cells(Direction dir, bool last, const Problem& pb, State& s, Workspac
         ws.mat[k].f_energy[f] = 0.0;
         if (s.mat[k].has_strength()) {
           auto& w = ws.mat[k];
-          w.f_sxx[f] = w.f_syy[f] = w.f_sxy[f] = w.f_eps[f] = w.f_dmg[f] = 0.0;
+          w.f_sxx[f] = w.f_syy[f] = w.f_sxy[f] = w.f_eps[f] = w.f_dmg[f] = w.f_rhoi[f] = 0.0;
         }
       }
       if (F == 0.0) continue;
@@ -217,13 +218,15 @@ void remap_cells(Direction dir, bool last, const Problem& pb, State& s, Workspac
         ws.mat[k].f_mass[f] = fm;
         ws.mat[k].f_energy[f] = fm * sie;
         if (ms.has_strength()) {
-          // Stress, plastic strain and damage move with their material's mass (donor values).
+          // Stress, plastic strain, damage and the porous rho_i move with their material's mass
+          // (donor values).
           auto& w = ws.mat[k];
           w.f_sxx[f] = fm * ms.sxx[D];
           w.f_syy[f] = fm * ms.syy[D];
           w.f_sxy[f] = fm * ms.sxy[D];
           w.f_eps[f] = fm * ms.eps_p[D];
           w.f_dmg[f] = fm * ms.damage[D];
+          w.f_rhoi[f] = fm * ms.rho_i[D];
         }
       }
     }
@@ -233,8 +236,8 @@ void remap_cells(Direction dir, bool last, const Problem& pb, State& s, Workspac
 #pragma omp parallel for schedule(static)
   for (int j = 0; j < m.ny; ++j) {
     std::array<double, kMaxMaterials> vol, mass, energy;
-    // Solids: mass x (sxx, syy, sxy, eps_p, damage) after the sweep.
-    std::array<std::array<double, 5>, kMaxMaterials> solid;
+    // Solids: mass x (sxx, syy, sxy, eps_p, damage, rho_i) after the sweep.
+    std::array<std::array<double, 6>, kMaxMaterials> solid;
     for (int i = 0; i < m.nx; ++i) {
       const std::size_t c = m.cell(i, j);
       const std::size_t lo = m.node(i, j), hi = m.node(i + di, j + dj);
@@ -254,7 +257,8 @@ void remap_cells(Direction dir, bool last, const Problem& pb, State& s, Workspac
                       m0 * ms.syy[c] + w.f_syy[lo] - w.f_syy[hi],
                       m0 * ms.sxy[c] + w.f_sxy[lo] - w.f_sxy[hi],
                       m0 * ms.eps_p[c] + w.f_eps[lo] - w.f_eps[hi],
-                      m0 * ms.damage[c] + w.f_dmg[lo] - w.f_dmg[hi]};
+                      m0 * ms.damage[c] + w.f_dmg[lo] - w.f_dmg[hi],
+                      m0 * ms.rho_i[c] + w.f_rhoi[lo] - w.f_rhoi[hi]};
         }
       }
       const double vcell = last ? m.volume[c] : vtot;
@@ -274,10 +278,12 @@ void remap_cells(Direction dir, bool last, const Problem& pb, State& s, Workspac
             ms.sxy[c] = solid[k][2] / mass[k];
             ms.eps_p[c] = solid[k][3] / mass[k];
             ms.damage[c] = std::clamp(solid[k][4] / mass[k], 0.0, 1.0);
+            ms.rho_i[c] = solid[k][5] / mass[k];
           }
           continue;
         }
-        if (solid_here) ms.sxx[c] = ms.syy[c] = ms.sxy[c] = ms.eps_p[c] = ms.damage[c] = 0.0;
+        if (solid_here)
+          ms.sxx[c] = ms.syy[c] = ms.sxy[c] = ms.eps_p[c] = ms.damage[c] = ms.rho_i[c] = 0.0;
         if (f > 0.0) {
           // Volume without mass (round-off at an interface): hand the volume to void.
           ms.vf[c] = 0.0;

@@ -1,5 +1,6 @@
 // The [materials.NAME] sections: an EOS name and that EOS struct's parameters by field name,
-// and the optional [materials.NAME.strength] and [materials.NAME.damage] sub-tables.
+// and the optional [materials.NAME.strength], [materials.NAME.damage] and
+// [materials.NAME.porosity] sub-tables.
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -222,6 +223,68 @@ double read_damage(TableReader r) {
   return spall;
 }
 
+// [materials.NAME.porosity]: POREQST (materials/porosity/poreqst.hpp). The dense reference
+// constants default to the dense EOS's where it is eq. (2.2) or Mie-Grueneisen; the softening
+// energy to the strength model's melt_energy.
+std::optional<porosity::Poreqst> read_porosity(TableReader r, const Material& mat) {
+  if (!r.input()) return std::nullopt;
+  if (!r.has("model"))
+    r.fail("model", r.key_path("model") + ": required key is missing (\"poreqst\")");
+  const auto name = r.optional_string("model", {"poreqst"});
+  if (!name) return std::nullopt;
+  const Range pos = Range::positive(), nonneg = Range::non_negative();
+  porosity::Poreqst pm;
+  if (const auto* lmg = std::get_if<eos::LinearMieGruneisen>(&mat.eos)) {
+    pm.rho_s = lmg->rho_s;
+    pm.K_s = lmg->K_s;
+    pm.gamma = lmg->gamma;
+  } else if (const auto* mg = std::get_if<eos::MieGruneisen>(&mat.eos)) {
+    pm.rho_s = mg->rho0;
+    pm.K_s = mg->rho0 * mg->c0 * mg->c0;
+    pm.gamma = mg->gamma0;
+  } else {
+    for (const char* k : {"rho_s", "K_s", "gamma"})
+      if (!r.has(k))
+        r.fail(k, r.key_path(k) +
+                      ": required key is missing (the dense EOS is not eq. 2.2 or Mie-Grueneisen, "
+                      "so its reference constants must be given)");
+  }
+  if (const auto* pd =
+          mat.strength ? std::get_if<strength::PressureDependent>(&*mat.strength) : nullptr)
+    pm.e_melt = pd->e_melt;
+  pm.rho0 = r.number("rho0", pm.rho0, pos);
+  pm.K0 = r.number("K0", pm.K0, pos);
+  pm.G0 = r.number("G0", pm.G0, pos);
+  pm.Y0 = r.number("Y0", pm.Y0, pos);
+  pm.rho_s = r.number("rho_s", pm.rho_s, pos);
+  pm.K_s = r.number("K_s", pm.K_s, pos);
+  pm.gamma = r.number("gamma", pm.gamma, nonneg);
+  pm.P_l = r.number("P_l", pm.P_l, nonneg);
+  pm.eps_g = r.number("eps_g", pm.eps_g, pos);
+  pm.e_melt = r.number("melt_energy", pm.e_melt, pos);
+  pm.tensile_failure = r.boolean("tensile_failure", pm.tensile_failure);
+  auto table = read_table(r, "compaction_density", "compaction_stress", nonneg);
+  if (!mat.strength)
+    r.fail("model", r.path() +
+                        ": a porous material needs a [strength] table (the dense yield "
+                        "and shear modulus of eq. 2.6)");
+  r.finish();
+  if (!table || !mat.strength) return std::nullopt;
+  pm.compaction = std::move(*table);
+  if (pm.compaction.x.size() < 2) {
+    r.fail("compaction_density",
+           r.key_path("compaction_density") + ": needs at least 2 points (a slope to extrapolate)");
+    return std::nullopt;
+  }
+  try {
+    pm.prepare(mat.eos);
+  } catch (const std::exception& e) {
+    r.fail("rho0", r.path() + ": " + e.what());
+    return std::nullopt;
+  }
+  return pm;
+}
+
 }  // namespace
 
 void read_materials(TableReader r, Problem& p, const std::filesystem::path& deck_dir) {
@@ -269,6 +332,10 @@ void read_materials(TableReader r, Problem& p, const std::filesystem::path& deck
       mat.spall_strength = read_damage(m.table("damage"));
     else
       m.node("damage");
+    if (m.has("porosity"))
+      mat.porosity = read_porosity(m.table("porosity"), mat);
+    else
+      m.node("porosity");
     if (eos_name) m.finish();  // an unknown EOS makes every parameter look unknown
     p.materials.push_back(std::move(mat));
   }

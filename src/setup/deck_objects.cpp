@@ -31,7 +31,7 @@ std::optional<std::array<double, 2>> extent(TableReader& r, std::string_view key
 bool read_state(TableReader& r, Object& ob, const Material& mat) {
   bool ok = true;
   for (const char* k : {"velocity", "speed", "direction"}) r.node(k);  // allowed even on early exit
-  const double rho_ref = eos::reference_density(mat.eos);
+  const double rho_ref = mat.default_density();
   const std::size_t before = r.diagnostics().messages().size();
   if (rho_ref > 0.0) {
     ob.rho = r.number("density", rho_ref, Range::positive());
@@ -45,6 +45,12 @@ bool read_state(TableReader& r, Object& ob, const Material& mat) {
   const auto T = r.optional_number("temperature", Range::non_negative());
   if (given > 1) {
     r.fail("pressure", fmt::format("{}: give at most one of pressure, sie, temperature", r.path()));
+    ok = false;
+  }
+  if (p && mat.porosity) {
+    r.fail("pressure", fmt::format("{}: pressure is not supported for porous materials (give "
+                                   "sie or temperature)",
+                                   r.path()));
     ok = false;
   }
   if (r.diagnostics().messages().size() != before) return false;

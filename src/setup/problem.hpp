@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "materials/eos/eos.hpp"
+#include "materials/porosity/poreqst.hpp"
 #include "materials/strength/strength.hpp"
 #include "mesh/mesh.hpp"
 #include "remap/interface_normal.hpp"
@@ -26,7 +27,15 @@ struct Material {
   // material's pressure and deviator are relaxed to zero, its damage becomes 1 and it carries no
   // tension afterwards. +inf: never.
   double spall_strength = std::numeric_limits<double>::infinity();
-  // Porosity models come with a later capability.
+  // Porous solids (POREQST, materials/porosity/poreqst.hpp): the EOS above is then the dense
+  // material's, and the pressure, yield and shear modulus follow the porous model.
+  std::optional<porosity::Poreqst> porosity;
+
+  // The density an object of this material gets by default: the porous initial density, else
+  // the EOS reference density (0 where the EOS has none, e.g. SESAME).
+  [[nodiscard]] double default_density() const {
+    return porosity ? porosity->rho0 : eos::reference_density(eos);
+  }
 };
 
 enum class BoundaryKind { reflective, outflow, fixed_velocity };

@@ -11,7 +11,9 @@ namespace crater {
 
 // A material is failed (no tension) where its damage, a mass average after the remap, is at
 // least one half.
-inline bool is_failed(double damage) { return damage >= 0.5; }
+inline bool is_failed(double damage) {
+  return damage >= 0.5;
+}
 
 struct MaterialState {
   std::vector<double> vf;   // volume fraction in the cell
@@ -21,14 +23,15 @@ struct MaterialState {
   std::vector<double> c2;   // squared sound speed (m^2/s^2)
   // Solids (materials with a strength model; empty arrays otherwise): deviatoric stress in the
   // mesh plane (the out-of-plane / hoop component is -(sxx + syy)), equivalent plastic strain,
-  // its rate, and damage (0 intact, 1 failed: no tension).
-  std::vector<double> sxx, syy, sxy, eps_p, eps_rate, damage;
+  // its rate, damage (0 intact, 1 failed: no tension), and the POREQST intermediate-surface
+  // density rho_i of porous solids (0 for dense ones).
+  std::vector<double> sxx, syy, sxy, eps_p, eps_rate, damage, rho_i;
 
   void resize(std::size_t ncells) {
     for (auto* a : {&vf, &rho, &sie, &p, &c2}) a->assign(ncells, 0.0);
   }
   void enable_strength(std::size_t ncells) {
-    for (auto* a : {&sxx, &syy, &sxy, &eps_p, &eps_rate, &damage}) a->assign(ncells, 0.0);
+    for (auto* a : {&sxx, &syy, &sxy, &eps_p, &eps_rate, &damage, &rho_i}) a->assign(ncells, 0.0);
   }
   [[nodiscard]] bool has_strength() const { return !sxx.empty(); }
 };

@@ -6,6 +6,7 @@
 // The deviator is stored as its in-plane components (xx, yy, xy) with the out-of-plane (RZ:
 // hoop) component zz = -(xx + yy), so tr S = 0 holds by construction. Shear components are
 // tensor components (eps_xy = gamma_xy / 2).
+#include <algorithm>
 #include <cmath>
 
 namespace crater::strength {
@@ -86,6 +87,19 @@ inline ReturnResult radial_return(StressDeviator& s, const StrainIncrement& de, 
   const double in_plane = c + std::sqrt(d * d + s.xy * s.xy);
   const double out = s.zz();
   return -P + (in_plane > out ? in_plane : out);
+}
+
+// Smallest and largest principal values of the deviator (in-plane pair and out-of-plane zz):
+// POREQST compares P - S_min with the compaction surface and P - S_max with the re-opening curve.
+struct DeviatorExtremes {
+  double min, max;
+};
+[[nodiscard]] inline DeviatorExtremes deviator_extremes(const StressDeviator& s) {
+  const double c = 0.5 * (s.xx + s.yy);
+  const double d = 0.5 * (s.xx - s.yy);
+  const double r = std::sqrt(d * d + s.xy * s.xy);
+  const double out = s.zz();
+  return {std::min(c - r, out), std::max(c + r, out)};
 }
 
 }  // namespace crater::strength

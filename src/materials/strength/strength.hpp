@@ -20,4 +20,11 @@ inline double shear_modulus(const Model& m, const StrengthState& s) {
   return std::visit([&](const auto& x) { return x.shear_modulus(s); }, m);
 }
 
+// The energy softening f(e) a model applies to its yield and shear modulus (eq. 2.3); 1 for
+// models without one.
+inline double softening(const Model& m, double sie) {
+  if (const auto* pd = std::get_if<PressureDependent>(&m)) return pd->softening(sie);
+  return 1.0;
+}
+
 }  // namespace crater::strength
