@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "setup/deck_sections.hpp"
+#include "setup/material_library.hpp"
 
 namespace crater {
 
@@ -112,6 +113,8 @@ Problem parse_deck(std::string_view text, const std::vector<std::string>& overri
   }
   std::vector<std::string> set_errors;
   for (const auto& o : overrides) apply_override(deck, o, set_errors);
+  if (!set_errors.empty()) throw DeckError(set_errors);
+  setup::merge_library_materials(deck, set_errors);
   if (!set_errors.empty()) throw DeckError(set_errors);
 
   using setup::TableReader;

@@ -285,6 +285,31 @@ std::optional<porosity::Poreqst> read_porosity(TableReader r, const Material& ma
   return pm;
 }
 
+// `tags`: a table of parameter name -> "paper" | "literature" | "reconstructed".
+void read_tags(TableReader& r, Material& mat) {
+  const toml::node* n = r.node("tags");
+  if (!n) return;
+  const toml::table* t = n->as_table();
+  if (!t) {
+    r.fail("tags", fmt::format("{} = {}: expected a table of parameter = tag strings",
+                               r.key_path("tags"), render(*n)));
+    return;
+  }
+  toml::table echo;
+  for (const auto& [key, value] : *t) {
+    const auto tag = value.value<std::string>();
+    if (!tag || (*tag != "paper" && *tag != "literature" && *tag != "reconstructed")) {
+      r.fail("tags", fmt::format("{}.{} = {}: allowed \"paper\", \"literature\", "
+                                 "\"reconstructed\"",
+                                 r.key_path("tags"), key.str(), render(value)));
+      continue;
+    }
+    mat.tags.emplace_back(std::string(key.str()), *tag);
+    echo.insert(key, *tag);
+  }
+  r.echo("tags", std::move(echo));
+}
+
 }  // namespace
 
 void read_materials(TableReader r, Problem& p, const std::filesystem::path& deck_dir) {
@@ -332,6 +357,8 @@ void read_materials(TableReader r, Problem& p, const std::filesystem::path& deck
       mat.spall_strength = read_damage(m.table("damage"));
     else
       m.node("damage");
+    if (auto ps = m.optional_string("parameter_set")) mat.parameter_set = *ps;
+    read_tags(m, mat);
     if (m.has("porosity"))
       mat.porosity = read_porosity(m.table("porosity"), mat);
     else

@@ -6,6 +6,7 @@
 #include <limits>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "materials/eos/eos.hpp"
@@ -30,6 +31,10 @@ struct Material {
   // Porous solids (POREQST, materials/porosity/poreqst.hpp): the EOS above is then the dense
   // material's, and the pressure, yield and shear modulus follow the porous model.
   std::optional<porosity::Poreqst> porosity;
+  // Provenance (materials/library.toml): a one-line description of the parameter set and a tag
+  // per parameter (paper / literature / reconstructed), echoed into summary.json.
+  std::string parameter_set;
+  std::vector<std::pair<std::string, std::string>> tags;
 
   // The density an object of this material gets by default: the porous initial density, else
   // the EOS reference density (0 where the EOS has none, e.g. SESAME).
