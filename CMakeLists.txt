@@ -14,6 +14,7 @@ find_package(CLI11 REQUIRED)
 find_package(fmt REQUIRED)
 find_package(HDF5 REQUIRED COMPONENTS C)
 find_package(OpenMP REQUIRED COMPONENTS CXX)
+find_package(nlohmann_json 3.11 REQUIRED)  # reading summary.json (crater sweep)
 
 add_compile_options(-Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
 
@@ -25,7 +26,7 @@ add_library(crater_lib STATIC ${CRATER_LIB_SOURCES})
 target_include_directories(crater_lib PUBLIC ${CMAKE_SOURCE_DIR}/src)
 target_include_directories(crater_lib SYSTEM PUBLIC ${HDF5_INCLUDE_DIRS})
 target_link_libraries(crater_lib PUBLIC tomlplusplus::tomlplusplus CLI11::CLI11 fmt::fmt
-                      ${HDF5_C_LIBRARIES} OpenMP::OpenMP_CXX)
+                      ${HDF5_C_LIBRARIES} OpenMP::OpenMP_CXX nlohmann_json::nlohmann_json)
 target_compile_definitions(crater_lib PUBLIC CRATER_VERSION="${PROJECT_VERSION}")
 
 add_executable(crater src/app/main.cpp)

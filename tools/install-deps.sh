@@ -7,6 +7,6 @@ if [ "$(id -u)" -ne 0 ]; then SUDO="sudo"; fi
 $SUDO apt-get update -qq
 $SUDO apt-get install -y -qq --no-install-recommends \
   build-essential cmake ninja-build pkg-config clang clang-format \
-  libtomlplusplus-dev libcli11-dev libfmt-dev libhdf5-dev \
+  libtomlplusplus-dev libcli11-dev libfmt-dev libhdf5-dev nlohmann-json3-dev \
   libgtest-dev libgmock-dev libbenchmark-dev libomp-dev \
   python3 python3-numpy python3-matplotlib python3-h5py python3-paraview

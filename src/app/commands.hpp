@@ -14,12 +14,14 @@ inline constexpr int kExitBadInput = 2;
 
 struct CommandContext {
   int exit_code = kExitOk;
+  std::vector<std::string> argv;  // the command line as given (sweep records it)
 };
 
 void add_run_command(CLI::App& app, CommandContext& ctx);
 void add_check_command(CLI::App& app, CommandContext& ctx);
 void add_bench_command(CLI::App& app, CommandContext& ctx);
 void add_material_command(CLI::App& app, CommandContext& ctx);
+void add_sweep_command(CLI::App& app, CommandContext& ctx);
 
 // Shared option helpers.
 // Adds `--set dotted.key=value` (repeatable; one value per --set).

@@ -10,10 +10,12 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", std::string("crater ") + CRATER_VERSION);
   app.require_subcommand(1);
   CommandContext ctx;
+  ctx.argv.assign(argv, argv + argc);
   add_run_command(app, ctx);
   add_check_command(app, ctx);
   add_bench_command(app, ctx);
   add_material_command(app, ctx);
+  add_sweep_command(app, ctx);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
