@@ -55,6 +55,12 @@ std::string read_text(const fs::path& p) {
   return ss.str();
 }
 
+std::string trim(std::string_view s) {
+  const auto b = s.find_first_not_of(" \t");
+  if (b == std::string_view::npos) return {};
+  return std::string(s.substr(b, s.find_last_not_of(" \t") - b + 1));
+}
+
 std::string join(const std::vector<std::string>& v, std::string_view sep) {
   std::string s;
   for (const auto& x : v) s += (s.empty() ? "" : std::string(sep)) + x;
@@ -132,11 +138,14 @@ class Sweep {
         finish(a, e.status);
       }
       while (stop_signal_ == 0 && running_.size() < jobs && !pending.empty()) {
+        // A signal that came while the previous runs were set up stops before the next one.
+        if (const int sig = signals.wait(std::chrono::milliseconds(0)); sig != SIGCHLD && sig) {
+          stop(sig);
+          break;
+        }
         const std::size_t i = pending.front();
         pending.pop_front();
         launch(i);
-        if (const int sig = signals.wait(std::chrono::milliseconds(0)); sig != SIGCHLD && sig)
-          stop(sig);
       }
       if (running_.empty() && (stop_signal_ != 0 || pending.empty())) break;
       if (const int sig = signals.wait(std::chrono::milliseconds(500)); sig != SIGCHLD && sig)
@@ -333,7 +342,7 @@ std::vector<SweepParam> parse_params(const SweepArgs& a) {
     for (const auto& q : params)
       if (q.key == p.key) throw SweepInputError(fmt::format("--param {} is given twice", p.key));
     for (const auto& s : a.sets)
-      if (s.substr(0, s.find('=')) == p.key)
+      if (trim(s.substr(0, s.find('='))) == p.key)
         throw SweepInputError(
             fmt::format("{} is both swept (--param) and set (--set {}): give it once", p.key, s));
     params.push_back(std::move(p));
