@@ -137,9 +137,12 @@ class Sweep {
         running_.erase(it);
         finish(a, e.status);
       }
+      bool child_ended = false;  // its SIGCHLD taken by the poll below: reap before waiting
       while (stop_signal_ == 0 && running_.size() < jobs && !pending.empty()) {
         // A signal that came while the previous runs were set up stops before the next one.
-        if (const int sig = signals.wait(std::chrono::milliseconds(0)); sig != SIGCHLD && sig) {
+        const int sig = signals.wait(std::chrono::milliseconds(0));
+        child_ended = child_ended || sig == SIGCHLD;
+        if (sig == SIGINT || sig == SIGTERM) {
           stop(sig);
           break;
         }
@@ -148,6 +151,7 @@ class Sweep {
         launch(i);
       }
       if (running_.empty() && (stop_signal_ != 0 || pending.empty())) break;
+      if (child_ended) continue;
       if (const int sig = signals.wait(std::chrono::milliseconds(500)); sig != SIGCHLD && sig)
         stop(sig);
     }
@@ -219,7 +223,11 @@ class Sweep {
     for (const auto& o : r.overrides) argv.push_back("--set=" + o);
     const pid_t pid = spawn_self(argv, r.dir / "run.log");
     running_[pid] = {i, t0};
-    write_pid_file(r.dir / "run.pid", pid);
+    try {
+      write_pid_file(r.dir / "run.pid", pid);
+    } catch (const std::exception& e) {  // only a leftover after a kill would go unnoticed
+      std::cerr << "crater sweep: warning: " << e.what() << '\n';
+    }
   }
 
   void record_invalid(Run& r, const std::string& reason, const std::string& log,
