@@ -253,7 +253,7 @@ TEST(SweepProcesses, StopsALeftoverRunButNotOtherProcesses) {
   ASSERT_EQ(::waitpid(leftover, &status, 0), leftover);
   EXPECT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == SIGKILL);
   EXPECT_TRUE(stop_leftover_run(dir / "missing.pid", run_dir));  // nothing recorded
-  ::kill(-leftover, SIGKILL);  // the orphaned sleep
+  ::kill(-leftover, SIGKILL);                                    // the orphaned sleep
   ::kill(-other, SIGKILL);
   ::waitpid(other, &status, 0);
   fs::remove_all(dir);
