@@ -9,6 +9,7 @@
 
 #include "app/commands.hpp"
 #include "core/driver.hpp"
+#include "diagnostics/impact_hooks.hpp"
 #include "setup/deck.hpp"
 
 namespace crater::app {
@@ -29,6 +30,7 @@ int run(const Problem& p, const RunArgs& a) {
   opts.outdir = a.outdir;
   opts.max_steps = a.max_steps;
   if (!a.restart.empty()) opts.restart = std::filesystem::path(a.restart) / "checkpoint.h5";
+  diagnostics::attach_impact_diagnostics(p, opts);
   const RunReport report = run_problem(p, opts);
   if (report.status != "completed")
     std::cerr << "crater run: " << report.status << ": " << report.reason << '\n';

@@ -146,7 +146,10 @@ RunReport run_problem(const Problem& problem, const RunOptions& opts) {
       fs::equivalent(fs::absolute(opts.restart).parent_path(), fs::absolute(opts.outdir));
   std::unique_ptr<io::SnapshotWriter> snaps;
   if (problem.output.snapshots) snaps = std::make_unique<io::SnapshotWriter>(opts.outdir, problem);
-  io::HistoryWriter history(opts.outdir / "history.csv", kHistoryColumns, continuing);
+  std::vector<std::string> history_columns = kHistoryColumns;
+  history_columns.insert(history_columns.end(), opts.history_columns.begin(),
+                         opts.history_columns.end());
+  io::HistoryWriter history(opts.outdir / "history.csv", history_columns, continuing);
   std::unique_ptr<Simulation> sim;
   double updates_at_start = 0.0;
 
@@ -154,7 +157,7 @@ RunReport run_problem(const Problem& problem, const RunOptions& opts) {
   double mass_err = 0.0, energy_err = 0.0;  // max over history rows
   double io_wall = 0.0;
   long last_history_step = -1, last_snapshot_step = -1;
-  std::array<double, 11> row{};  // reused: no allocation per row
+  std::vector<double> row(history_columns.size());  // reused: no allocation per row
   toml::table failure;
   std::string stopped_by;
 
@@ -166,17 +169,20 @@ RunReport run_problem(const Problem& problem, const RunOptions& opts) {
     // NaN compares false: keep it visible rather than silently keeping the old maximum.
     mass_err = std::isnan(me) ? me : std::max(mass_err, me);
     energy_err = std::isnan(ee) ? ee : std::max(energy_err, ee);
-    row = {static_cast<double>(sim->steps()),
-           sim->time(),
-           sim->last_dt(),
-           c.mass,
-           c.momentum_x,
-           c.momentum_y,
-           c.internal_energy,
-           c.kinetic_energy,
-           c.total_energy(),
-           me,
-           ee};
+    const std::array<double, 11> standard = {static_cast<double>(sim->steps()),
+                                             sim->time(),
+                                             sim->last_dt(),
+                                             c.mass,
+                                             c.momentum_x,
+                                             c.momentum_y,
+                                             c.internal_energy,
+                                             c.kinetic_energy,
+                                             c.total_energy(),
+                                             me,
+                                             ee};
+    std::copy(standard.begin(), standard.end(), row.begin());
+    if (opts.history_values)
+      opts.history_values(*sim, std::span<double>(row).subspan(standard.size()));
     history.append(row);
     last_history_step = sim->steps();
     io_wall += seconds_since(t0);
@@ -320,6 +326,16 @@ RunReport run_problem(const Problem& problem, const RunOptions& opts) {
       }
     }
 
+  toml::table top_level;  // the summary_keys hooks' keys
+  if (sim)
+    for (const auto& hook : opts.summary_keys) {
+      try {
+        if (hook) hook(*sim, top_level);
+      } catch (const std::exception& e) {
+        diagnostics.insert_or_assign("error", e.what());
+      }
+    }
+
   toml::table s{{"status", rep.status},
                 {"stopped_by", stopped_by},
                 {"problem", problem.name},
@@ -352,6 +368,7 @@ RunReport run_problem(const Problem& problem, const RunOptions& opts) {
   if (!rep.reason.empty()) s.insert("reason", rep.reason);
   if (!opts.restart.empty()) s.insert("restarted_from", opts.restart.string());
   if (!failure.empty()) s.insert("failure", std::move(failure));
+  for (auto&& [k, v] : top_level) s.insert(k, std::move(v));  // never replaces the driver's keys
   io::write_json_atomic(opts.outdir / "summary.json", s);
 
   if (pending) std::rethrow_exception(pending);

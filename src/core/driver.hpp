@@ -7,6 +7,7 @@
 #include <cstddef>
 #include <filesystem>
 #include <functional>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -20,6 +21,9 @@ using DiagnosticsHook = std::function<void(const Simulation& sim, toml::table& d
 // Called after every step (per-step diagnostics such as a projectile-tip history). May throw
 // PhysicsError to stop the run as failed.
 using StepHook = std::function<void(const Simulation& sim)>;
+// Fills the values of the extra history.csv columns (RunOptions::history_columns), one per
+// column, at every history row. Must not allocate (it runs inside the time loop).
+using HistoryHook = std::function<void(const Simulation& sim, std::span<double> values)>;
 
 struct RunOptions {
   std::filesystem::path outdir;
@@ -27,7 +31,13 @@ struct RunOptions {
   bool progress = true;      // progress line on stderr for runs longer than ~2 s
   bool print_result = true;  // the one-line result on stdout
   std::vector<DiagnosticsHook> diagnostics;
+  // Like `diagnostics`, but their keys go at the top level of summary.json (the impact
+  // diagnostics, docs/diagnostics.md); a key the driver writes itself is never replaced.
+  std::vector<DiagnosticsHook> summary_keys;
   StepHook on_step;
+  // Extra history.csv columns after the standard ones (docs/output.md), filled by history_values.
+  std::vector<std::string> history_columns;
+  HistoryHook history_values;
   // Continue from this checkpoint file instead of the problem's initial state. When it lies in
   // `outdir`, the run continues that directory's history and snapshot index.
   std::filesystem::path restart;
@@ -50,9 +60,9 @@ struct RunReport {
 };
 
 // Runs `problem` to its t_end (or max_steps) writing outdir/{deck.resolved.toml, history.csv,
-// summary.json, fields.xdmf, snapshots/, checkpoint.h5}. A PhysicsError ends the run with status "failed"
-// (last snapshot and summary written, no exception). Any other exception (I/O, bad input) is
-// recorded as status "error" in summary.json when possible and rethrown.
+// summary.json, fields.xdmf, snapshots/, checkpoint.h5}. A PhysicsError ends the run with status
+// "failed" (last snapshot and summary written, no exception). Any other exception (I/O, bad input)
+// is recorded as status "error" in summary.json when possible and rethrown.
 RunReport run_problem(const Problem& problem, const RunOptions& opts);
 
 // |x - x0| / |x0|, or |x - x0| when x0 == 0 (a quantity that starts at zero has no scale).

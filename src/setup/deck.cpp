@@ -127,6 +127,7 @@ Problem parse_deck(std::string_view text, const std::vector<std::string>& overri
   setup::read_boundaries(root.table("boundaries"), p);
   setup::read_materials(root.table("materials"), p, deck_path.parent_path());
   const auto objects = setup::read_objects(root.table("objects"), p);
+  setup::read_diagnostics(root.table("diagnostics"), p, objects);
   root.finish();
   if (!diag.ok()) throw DeckError(diag.messages());
   try {

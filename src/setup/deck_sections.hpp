@@ -30,5 +30,7 @@ void read_boundaries(TableReader r, Problem& p);
 void read_materials(TableReader r, Problem& p, const std::filesystem::path& deck_dir);
 // Objects in paint order; needs p.materials and p.mesh.geometry.
 std::vector<Object> read_objects(TableReader r, const Problem& p);
+// Fills p.diagnostics (the impact diagnostics); needs p.materials, p.mesh and the objects.
+void read_diagnostics(TableReader r, Problem& p, const std::vector<Object>& objects);
 
 }  // namespace crater::setup

@@ -67,6 +67,20 @@ struct OutputControls {
   double checkpoint_interval = 0.0;  // simulated seconds between checkpoints; 0: only at the end
 };
 
+// The impact diagnostics (src/diagnostics/, docs/diagnostics.md), resolved from the deck's
+// [diagnostics] section and the object named `projectile`. Material indices into
+// Problem::materials.
+struct ImpactDiagnosticsControls {
+  bool enabled = false;
+  std::vector<int> projectile_materials;
+  std::vector<int> target_materials;
+  double surface = 0.0;              // y (z) of the original target surface (m)
+  double projectile_diameter = 0.0;  // d_p (m)
+  double fraction_threshold = 0.5;   // volume fraction that counts as "material present"
+  double outline_fraction = 0.5;     // contour level of the projectile outline
+  double crater_min_depth = 0.0;     // shallowest profile depth that counts as crater (m)
+};
+
 struct Problem {
   std::string name;
   Mesh mesh;
@@ -75,6 +89,7 @@ struct Problem {
   TimeControls time;
   Numerics numerics;
   OutputControls output;
+  ImpactDiagnosticsControls diagnostics;
   State initial;         // fully initialised state at t = 0
   toml::table resolved;  // the fully resolved deck (defaults filled in), echoed by every run
 };

@@ -1,0 +1,53 @@
+#include "diagnostics/impact_hooks.hpp"
+
+#include <cmath>
+#include <memory>
+
+#include "diagnostics/impact_files.hpp"
+#include "diagnostics/impact_report.hpp"
+
+namespace crater::diagnostics {
+
+namespace {
+
+// Peak over the steps of this invocation (a restart starts again from the checkpointed state,
+// whose own strain rates are seen at its first step).
+struct PeakTracker {
+  double max_strain_rate = 0.0;
+};
+
+}  // namespace
+
+bool attach_impact_diagnostics(const Problem& problem, RunOptions& opts) {
+  if (!problem.diagnostics.enabled) return false;
+  auto peak = std::make_shared<PeakTracker>();
+  StepHook previous = std::move(opts.on_step);
+  opts.on_step = [previous, peak](const Simulation& sim) {
+    if (previous) previous(sim);
+    const double rate =
+        projectile_max_strain_rate(sim.mesh(), sim.state(), sim.problem().diagnostics);
+    peak->max_strain_rate = std::fmax(peak->max_strain_rate, rate);
+  };
+  const std::size_t earlier_columns = opts.history_columns.size();
+  HistoryHook earlier_values = std::move(opts.history_values);
+  opts.history_columns.insert(opts.history_columns.end(),
+                              {"projectile_tip_z", "projectile_velocity_z"});
+  opts.history_values = [earlier_values, earlier_columns](const Simulation& sim,
+                                                          std::span<double> v) {
+    if (earlier_values) earlier_values(sim, v.first(earlier_columns));
+    const ImpactDiagnosticsControls& d = sim.problem().diagnostics;
+    v[earlier_columns] = projectile_tip_z(sim.mesh(), sim.state(), d);
+    v[earlier_columns + 1] = projectile_velocity_z(sim.mesh(), sim.state(), d);
+  };
+  const std::filesystem::path outdir = opts.outdir;
+  opts.summary_keys.push_back([peak, outdir](const Simulation& sim, toml::table& out) {
+    const ImpactDiagnosticsControls& d = sim.problem().diagnostics;
+    const ImpactReport r = impact_report(sim.mesh(), sim.state(), d);
+    insert_summary_keys(r, d, peak->max_strain_rate, out);
+    write_crater_profile_csv(outdir / "crater_profile.csv", r.profile);
+    write_outline_csv(outdir / "projectile_outline.csv", r.outline);
+  });
+  return true;
+}
+
+}  // namespace crater::diagnostics

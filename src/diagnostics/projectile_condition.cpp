@@ -1,0 +1,86 @@
+#include "diagnostics/projectile_condition.hpp"
+
+#include <algorithm>
+
+#include "diagnostics/material_classes.hpp"
+
+namespace crater::diagnostics {
+
+namespace {
+
+// Plain average of the y velocities of cell (i, j)'s four nodes (as the snapshots' cell
+// velocity, docs/output.md).
+double cell_velocity_y(const Mesh& m, const State& s, int i, int j) {
+  return 0.25 * (s.v[m.node(i, j)] + s.v[m.node(i + 1, j)] + s.v[m.node(i, j + 1)] +
+                 s.v[m.node(i + 1, j + 1)]);
+}
+
+// fmax keeps the maximum when the candidate is NaN.
+template <class F>
+double max_over_present(const Mesh& m, const State& s, const ImpactDiagnosticsControls& d,
+                        F&& value) {
+  double best = 0.0;
+  for (int j = 0; j < m.ny; ++j)
+    for (int i = 0; i < m.nx; ++i) {
+      const std::size_t c = m.cell(i, j);
+      if (!present(projectile_fraction(s, d, c), d)) continue;
+      for (int k : d.projectile_materials) {
+        const MaterialState& ms = s.mat[static_cast<std::size_t>(k)];
+        if (ms.has_strength() && ms.vf[c] > 0.0) best = std::fmax(best, value(ms, c));
+      }
+    }
+  return best;
+}
+
+}  // namespace
+
+double projectile_max_strain_rate(const Mesh& m, const State& s,
+                                  const ImpactDiagnosticsControls& d) {
+  return max_over_present(m, s, d,
+                          [](const MaterialState& ms, std::size_t c) { return ms.eps_rate[c]; });
+}
+
+double projectile_velocity_z(const Mesh& m, const State& s, const ImpactDiagnosticsControls& d) {
+  double mass = 0.0, mom = 0.0;
+  for (int j = 0; j < m.ny; ++j)
+    for (int i = 0; i < m.nx; ++i) {
+      const std::size_t c = m.cell(i, j);
+      double mc = 0.0;
+      for (int k : d.projectile_materials) {
+        const MaterialState& ms = s.mat[static_cast<std::size_t>(k)];
+        if (ms.vf[c] > 0.0) mc += ms.vf[c] * ms.rho[c] * m.volume[c];
+      }
+      if (mc <= 0.0) continue;
+      mass += mc;
+      mom += mc * cell_velocity_y(m, s, i, j);
+    }
+  return mass > 0.0 ? mom / mass : NAN;
+}
+
+ProjectileCondition projectile_condition(const Mesh& m, const State& s,
+                                         const ImpactDiagnosticsControls& d) {
+  ProjectileCondition p;
+  double damaged = 0.0;
+  for (int j = 0; j < m.ny; ++j)
+    for (int i = 0; i < m.nx; ++i) {
+      const std::size_t c = m.cell(i, j);
+      for (int k : d.projectile_materials) {
+        const MaterialState& ms = s.mat[static_cast<std::size_t>(k)];
+        if (!(ms.vf[c] > 0.0)) continue;
+        const double mk = ms.vf[c] * ms.rho[c] * m.volume[c];
+        p.mass += mk;
+        if (material_failed(ms, c)) {
+          damaged += mk;
+          p.failed = true;
+        }
+      }
+    }
+  p.damaged_mass_fraction = p.mass > 0.0 ? damaged / p.mass : NAN;
+  p.max_plastic_strain =
+      max_over_present(m, s, d, [](const MaterialState& ms, std::size_t c) { return ms.eps_p[c]; });
+  p.max_strain_rate = projectile_max_strain_rate(m, s, d);
+  p.velocity_z = projectile_velocity_z(m, s, d);
+  return p;
+}
+
+}  // namespace crater::diagnostics
