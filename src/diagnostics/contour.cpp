@@ -80,6 +80,8 @@ std::vector<Polyline> contour_lines(const std::vector<double>& xs, const std::ve
     Polyline pl;
     auto add = [&](std::size_t e) {
       const auto [x, y] = L.crossing(e);
+      // A lattice point exactly at the level is the crossing of each edge through it: once.
+      if (!pl.x.empty() && pl.x.back() == x && pl.y.back() == y) return;
       pl.x.push_back(x);
       pl.y.push_back(y);
     };

@@ -14,7 +14,8 @@ struct Polyline {
 // Lattice point (a, b) is at (xs[a], ys[b]) with value f[b * xs.size() + a]; xs and ys strictly
 // increasing. A point counts as inside where f >= level (a NaN is outside). Saddle squares
 // are resolved by the mean of their four corners. Each crossing edge is shared by the (up to
-// two) squares beside it, so the polylines join exactly.
+// two) squares beside it, so the polylines join exactly; a lattice point exactly at the level
+// gives one point, not one per edge through it.
 [[nodiscard]] std::vector<Polyline> contour_lines(const std::vector<double>& xs,
                                                   const std::vector<double>& ys,
                                                   const std::vector<double>& f, double level);

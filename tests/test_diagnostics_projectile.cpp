@@ -1,0 +1,115 @@
+// The projectile's condition and outline on hand-built states: a steel sphere half damaged, peak
+// plastic strain and strain rate where the projectile is present, the mass-averaged velocity,
+// and the fraction-0.5 outline of the sphere.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+
+#include "diagnostics/projectile_condition.hpp"
+#include "diagnostics/projectile_outline.hpp"
+#include "support/impact_scene.hpp"
+
+namespace crater {
+namespace {
+
+using testing::kSteel;
+
+constexpr double kR = 0.2e-3;   // 8 cells
+constexpr double kCy = 0.2e-3;  // a node of the fine zone (z = 8 h)
+
+testing::ImpactScene sphere_scene() {
+  auto s = testing::make_impact_scene();
+  for (int j = 0; j < s.mesh.ny; ++j)
+    for (int i = 0; i < s.mesh.nx; ++i)
+      s.vf(kSteel, i, j) = testing::sampled_fraction(s.mesh, i, j, [](double r, double z) {
+        return r * r + (z - kCy) * (z - kCy) <= kR * kR;
+      });
+  testing::finish_scene(s);
+  return s;
+}
+
+TEST(DiagnosticsProjectile, HalfDamagedSphereHasHalfItsMassDamaged) {
+  auto s = sphere_scene();
+  auto c = diagnostics::projectile_condition(s.mesh, s.state, s.controls);
+  EXPECT_FALSE(c.failed);
+  EXPECT_EQ(c.damaged_mass_fraction, 0.0);
+  // The sampled sphere's mass (sampling error of its 32 x 32 sub-cells per cell).
+  const double exact = 7830.0 * 4.0 / 3.0 * M_PI * kR * kR * kR;
+  EXPECT_NEAR(c.mass, exact, 1e-3 * exact);
+
+  // Damage the upper half: the fractions are mirror images about the centre node, so exactly
+  // half the mass (to round-off).
+  for (int j = 0; j < s.mesh.ny; ++j)
+    for (int i = 0; i < s.mesh.nx; ++i)
+      if (s.mesh.y_cell(j) > kCy) s.damage(kSteel, i, j) = 1.0;
+  c = diagnostics::projectile_condition(s.mesh, s.state, s.controls);
+  EXPECT_TRUE(c.failed);
+  EXPECT_NEAR(c.damaged_mass_fraction, 0.5, 1e-12);
+}
+
+TEST(DiagnosticsProjectile, PeaksCountOnlyWhereTheProjectileIsPresent) {
+  auto s = sphere_scene();
+  const Mesh& m = s.mesh;
+  auto& steel = s.state.mat[kSteel];
+  // Inside the sphere.
+  steel.eps_p[m.cell(testing::column_at(m, 0.05e-3), testing::row_at(m, 0.25e-3))] = 0.7;
+  steel.eps_rate[m.cell(testing::column_at(m, 0.1e-3), testing::row_at(m, 0.15e-3))] = 2e6;
+  // A cell on the edge with a sliver of steel carries larger values: not counted.
+  int ie = -1, je = -1;
+  for (int j = 0; j < m.ny && ie < 0; ++j)
+    for (int i = 0; i < m.nx; ++i)
+      if (s.vf(kSteel, i, j) > 0.0 && s.vf(kSteel, i, j) < 0.2) {
+        ie = i, je = j;
+        break;
+      }
+  ASSERT_GE(ie, 0);
+  steel.eps_p[m.cell(ie, je)] = 5.0;
+  steel.eps_rate[m.cell(ie, je)] = 9e7;
+  const auto c = diagnostics::projectile_condition(m, s.state, s.controls);
+  EXPECT_EQ(c.max_plastic_strain, 0.7);
+  EXPECT_EQ(c.max_strain_rate, 2e6);
+  EXPECT_EQ(diagnostics::projectile_max_strain_rate(m, s.state, s.controls), 2e6);
+  s.controls.fraction_threshold = s.vf(kSteel, ie, je) * 0.99;  // now the sliver is "present"
+  EXPECT_EQ(diagnostics::projectile_condition(m, s.state, s.controls).max_plastic_strain, 5.0);
+}
+
+TEST(DiagnosticsProjectile, VelocityIsTheMassAverage) {
+  auto s = sphere_scene();
+  const Mesh& m = s.mesh;
+  // v = a + b z at the nodes: the cell velocities are a + b z_c, and the mass-weighted mean of
+  // a mass distribution symmetric about z = kCy is a + b kCy.
+  const double a = -2000.0, b = 1e6;
+  for (int j = -NG; j <= m.ny + NG; ++j)
+    for (int i = -NG; i <= m.nx + NG; ++i) s.state.v[m.node(i, j)] = a + b * m.y_node(j);
+  EXPECT_NEAR(diagnostics::projectile_velocity_z(m, s.state, s.controls), a + b * kCy,
+              1e-12 * std::abs(a));
+}
+
+TEST(DiagnosticsProjectile, OutlineOfASphereLiesWithinHalfACellOfItsRadius) {
+  const auto s = sphere_scene();
+  const auto lines = diagnostics::projectile_outline(s.mesh, s.state, s.controls);
+  ASSERT_EQ(lines.size(), 1u);
+  const auto& pl = lines[0];
+  ASSERT_GT(pl.x.size(), 20u);
+  double worst = 0.0, zmin = 1.0, zmax = -1.0;
+  for (std::size_t k = 0; k < pl.x.size(); ++k) {
+    const double dist = std::hypot(pl.x[k], pl.y[k] - kCy);
+    worst = std::max(worst, std::abs(dist - kR));
+    EXPECT_LE(std::abs(dist - kR), 0.5 * s.h) << "point " << k;
+    EXPECT_GE(pl.x[k], 0.0);
+    zmin = std::min(zmin, pl.y[k]);
+    zmax = std::max(zmax, pl.y[k]);
+  }
+  std::printf("[diagnostics] sphere outline R = %.0f h: %zu points, worst |d - R| = %.3f h\n",
+              kR / s.h, pl.x.size(), worst / s.h);
+  // Open at the axis, from pole to pole (the mirror column closes it onto r = 0).
+  EXPECT_FALSE(pl.closed);
+  EXPECT_EQ(pl.x.front(), 0.0);
+  EXPECT_EQ(pl.x.back(), 0.0);
+  EXPECT_NEAR(zmin, kCy - kR, 0.5 * s.h);
+  EXPECT_NEAR(zmax, kCy + kR, 0.5 * s.h);
+}
+
+}  // namespace
+}  // namespace crater
