@@ -15,8 +15,8 @@
 
 namespace crater {
 
-// Fills keys of summary.json's `diagnostics` table from the final simulation (PPD, crater ...).
-// Called once at the end of every run, completed or failed.
+// Fills keys of summary.json's `diagnostics` table (or, in RunOptions::summary_keys, of its top
+// level) from the final simulation. Called once at the end of every run, completed or failed.
 using DiagnosticsHook = std::function<void(const Simulation& sim, toml::table& diagnostics)>;
 // Called after every step (per-step diagnostics such as a projectile-tip history). May throw
 // PhysicsError to stop the run as failed.
@@ -60,9 +60,9 @@ struct RunReport {
 };
 
 // Runs `problem` to its t_end (or max_steps) writing outdir/{deck.resolved.toml, history.csv,
-// summary.json, fields.xdmf, snapshots/, checkpoint.h5}. A PhysicsError ends the run with status
-// "failed" (last snapshot and summary written, no exception). Any other exception (I/O, bad input)
-// is recorded as status "error" in summary.json when possible and rethrown.
+// summary.json, fields.xdmf, snapshots/, checkpoint.h5}. A PhysicsError ends the run with status "failed"
+// (last snapshot and summary written, no exception). Any other exception (I/O, bad input) is
+// recorded as status "error" in summary.json when possible and rethrown.
 RunReport run_problem(const Problem& problem, const RunOptions& opts);
 
 // |x - x0| / |x0|, or |x - x0| when x0 == 0 (a quantity that starts at zero has no scale).

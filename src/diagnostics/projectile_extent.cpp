@@ -48,8 +48,9 @@ double row_outer(const Mesh& m, const State& s, const ImpactDiagnosticsControls&
   return NAN;
 }
 
-// std::fmin/fmax ignore a NaN operand: columns without projectile drop out.
 }  // namespace
+
+// std::fmin / std::fmax ignore a NaN operand: lines without projectile drop out.
 
 double projectile_tip_z(const Mesh& m, const State& s, const ImpactDiagnosticsControls& d) {
   double tip = NAN;
