@@ -7,6 +7,7 @@
 #include <cstddef>
 #include <filesystem>
 #include <functional>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -14,12 +15,15 @@
 
 namespace crater {
 
-// Fills keys of summary.json's `diagnostics` table from the final simulation (PPD, crater ...).
-// Called once at the end of every run, completed or failed.
+// Fills keys of summary.json's `diagnostics` table (or, in RunOptions::summary_keys, of its top
+// level) from the final simulation. Called once at the end of every run, completed or failed.
 using DiagnosticsHook = std::function<void(const Simulation& sim, toml::table& diagnostics)>;
 // Called after every step (per-step diagnostics such as a projectile-tip history). May throw
 // PhysicsError to stop the run as failed.
 using StepHook = std::function<void(const Simulation& sim)>;
+// Fills the values of the extra history.csv columns (RunOptions::history_columns), one per
+// column, at every history row. Must not allocate (it runs inside the time loop).
+using HistoryHook = std::function<void(const Simulation& sim, std::span<double> values)>;
 
 struct RunOptions {
   std::filesystem::path outdir;
@@ -27,7 +31,13 @@ struct RunOptions {
   bool progress = true;      // progress line on stderr for runs longer than ~2 s
   bool print_result = true;  // the one-line result on stdout
   std::vector<DiagnosticsHook> diagnostics;
+  // Like `diagnostics`, but their keys go at the top level of summary.json (the impact
+  // diagnostics, docs/diagnostics.md); a key the driver writes itself is never replaced.
+  std::vector<DiagnosticsHook> summary_keys;
   StepHook on_step;
+  // Extra history.csv columns after the standard ones (docs/output.md), filled by history_values.
+  std::vector<std::string> history_columns;
+  HistoryHook history_values;
   // Continue from this checkpoint file instead of the problem's initial state. When it lies in
   // `outdir`, the run continues that directory's history and snapshot index.
   std::filesystem::path restart;
