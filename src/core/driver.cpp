@@ -124,6 +124,30 @@ double relative_change(double x, double x0) {
   return x0 != 0.0 ? d / std::abs(x0) : d;
 }
 
+namespace {
+
+// Each material's EOS and models with its parameter set and per-parameter tags (paper /
+// literature / reconstructed, from materials/library.toml), so a result says what it rests on.
+toml::table materials_table(const Problem& problem) {
+  toml::table out;
+  for (std::size_t k = 1; k < problem.materials.size(); ++k) {
+    const Material& m = problem.materials[k];
+    toml::table t{{"eos", eos::name(m.eos)},
+                  {"strength", m.strength.has_value()},
+                  {"porous", m.porosity.has_value()}};
+    if (!m.parameter_set.empty()) t.insert("parameter_set", m.parameter_set);
+    if (!m.tags.empty()) {
+      toml::table tags;
+      for (const auto& [key, tag] : m.tags) tags.insert(key, tag);
+      t.insert("tags", std::move(tags));
+    }
+    out.insert(m.name, std::move(t));
+  }
+  return out;
+}
+
+}  // namespace
+
 RunReport run_problem(const Problem& problem, const RunOptions& opts) {
   namespace fs = std::filesystem;
   const auto wall0 = Clock::now();
@@ -366,6 +390,7 @@ RunReport run_problem(const Problem& problem, const RunOptions& opts) {
                 {"crater_version", CRATER_VERSION},
                 {"diagnostics", std::move(diagnostics)}};
   if (!rep.reason.empty()) s.insert("reason", rep.reason);
+  s.insert("materials", materials_table(problem));
   if (!opts.restart.empty()) s.insert("restarted_from", opts.restart.string());
   if (!failure.empty()) s.insert("failure", std::move(failure));
   for (auto&& [k, v] : top_level) s.insert(k, std::move(v));  // never replaces the driver's keys

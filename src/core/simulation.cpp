@@ -75,6 +75,9 @@ void Simulation::check_state() const {
       bad = bad || !std::isfinite(state_.u[n]) || !std::isfinite(state_.v[n]);
       if (i == m.nx || j == m.ny) continue;
       const std::size_t c = m.cell(i, j);
+      double fsum = 0.0;
+      for (const MaterialState& ms : state_.mat) fsum += ms.vf[c];
+      bad = bad || !(std::abs(fsum - 1.0) < 1e-6);
       for (std::size_t k = 1; k < state_.mat.size(); ++k) {
         const MaterialState& ms = state_.mat[k];
         if (ms.vf[c] > 0.0)
@@ -84,6 +87,18 @@ void Simulation::check_state() const {
     }
   }
   if (!bad) return;
+  for (int j = 0; j < m.ny; ++j)
+    for (int i = 0; i < m.nx; ++i) {
+      const std::size_t c = m.cell(i, j);
+      double fsum = 0.0;
+      for (const MaterialState& ms : state_.mat) fsum += ms.vf[c];
+      if (!(std::abs(fsum - 1.0) < 1e-6))
+        throw PhysicsError(
+            fmt::format("volume fractions sum to {:.9g} (not 1) at cell ({}, {}) [x = {:.6g}, y = "
+                        "{:.6g}], step {}, t = {:.6g} s",
+                        fsum, i, j, m.x_cell(i), m.y_cell(j), state_.step, state_.time),
+            state_.step, state_.time, i, j, "");
+    }
   for (std::size_t k = 1; k < state_.mat.size(); ++k) {
     const MaterialState& ms = state_.mat[k];
     for (int j = 0; j < m.ny; ++j)

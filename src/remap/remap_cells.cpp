@@ -37,6 +37,10 @@ void slab_fractions(const Mesh& m, const State& s, std::size_t nmat, InterfaceMe
   if (s.mat[0].vf[c] > 0.0) order[k++] = 0;
   const std::size_t count = k;
   for (std::size_t q = 0; q < nmat; ++q) frac[q] = 0.0;
+  if (count == 0) {  // an empty donor (never in a valid state): take it as void, never index -1
+    frac[0] = 1.0;
+    return;
+  }
 
   // Geometry, mirrored to positive radius for RZ ghost cells beyond the axis.
   plic::Rect cell{m.x_node(i), m.x_node(i + 1), m.y_node(j), m.y_node(j + 1)};

@@ -50,6 +50,14 @@ void apply_node_boundaries(const Mesh& m, const Boundaries& bc, std::vector<doub
       const int dir = side == x_lo ? -1 : 1;
       const std::size_t nb = m.node(ib, j);
       if (b.kind == BoundaryKind::reflective) u[nb] = 0.0;
+      // Outflow: the boundary node takes its interior neighbour's velocity (zero gradient).
+      // Computed from forces instead, it feels only the copied ghost stresses, which cancel its
+      // own cell's, so nothing restrains it: in solids its motion grows without bound.
+      if (b.kind == BoundaryKind::outflow) {
+        const std::size_t ni = m.node(ib - dir, j);
+        u[nb] = u[ni];
+        v[nb] = v[ni];
+      }
       if (b.kind == BoundaryKind::fixed_velocity) {
         u[nb] = b.u;
         v[nb] = b.v;
@@ -75,6 +83,11 @@ void apply_node_boundaries(const Mesh& m, const Boundaries& bc, std::vector<doub
       const int dir = side == y_lo ? -1 : 1;
       const std::size_t nb = m.node(i, jb);
       if (b.kind == BoundaryKind::reflective) v[nb] = 0.0;
+      if (b.kind == BoundaryKind::outflow) {  // zero gradient, as on the x sides
+        const std::size_t ni = m.node(i, jb - dir);
+        u[nb] = u[ni];
+        v[nb] = v[ni];
+      }
       if (b.kind == BoundaryKind::fixed_velocity) {
         u[nb] = b.u;
         v[nb] = b.v;
