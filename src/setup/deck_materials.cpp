@@ -264,12 +264,28 @@ std::optional<porosity::Poreqst> read_porosity(TableReader r, const Material& ma
   pm.e_melt = r.number("melt_energy", pm.e_melt, pos);
   pm.tensile_failure = r.boolean("tensile_failure", pm.tensile_failure);
   auto table = read_table(r, "compaction_density", "compaction_stress", nonneg);
+  // The parent's strength key, for the message: "materials.NAME.strength".
+  const std::string strength_key = r.path().substr(0, r.path().rfind('.')) + ".strength";
   if (!mat.strength)
-    r.fail("model", r.path() +
-                        ": a porous material needs a [strength] table (the dense yield "
-                        "and shear modulus of eq. 2.6)");
+    r.fail("model", strength_key + ": required table is missing: a porous material (" + r.path() +
+                        ") needs the dense yield and shear modulus of eq. 2.6");
+  // The constraints that make eqs. (2.5)-(2.6) meaningful, named by key (prepare() checks
+  // them again for callers that build the model in code).
+  bool ok = true;
+  if (!(pm.rho0 < pm.rho_s)) {
+    r.fail("rho0", fmt::format("{} = {:g}: must be below rho_s = {:g} (the dense density; "
+                               "alpha0 = rho_s / rho0 must exceed 1)",
+                               r.key_path("rho0"), pm.rho0, pm.rho_s));
+    ok = false;
+  } else if (!(pm.K_s / pm.K0 > pm.rho_s / pm.rho0)) {
+    r.fail("K0", fmt::format("{} = {:g}: K_s / K0 = {:g} must exceed alpha0 = rho_s / rho0 = "
+                             "{:g}, i.e. K0 < {:g} (L1 of eq. 2.5 must be positive)",
+                             r.key_path("K0"), pm.K0, pm.K_s / pm.K0, pm.rho_s / pm.rho0,
+                             pm.K_s * pm.rho0 / pm.rho_s));
+    ok = false;
+  }
   r.finish();
-  if (!table || !mat.strength) return std::nullopt;
+  if (!table || !mat.strength || !ok) return std::nullopt;
   pm.compaction = std::move(*table);
   if (pm.compaction.x.size() < 2) {
     r.fail("compaction_density",
@@ -279,7 +295,8 @@ std::optional<porosity::Poreqst> read_porosity(TableReader r, const Material& ma
   try {
     pm.prepare(mat.eos);
   } catch (const std::exception& e) {
-    r.fail("rho0", r.path() + ": " + e.what());
+    // What is left for prepare() to find: no rho_1 with P_s(rho_1, 0) = -P_l.
+    r.fail("P_l", fmt::format("{} = {:g}: {}", r.key_path("P_l"), pm.P_l, e.what()));
     return std::nullopt;
   }
   return pm;
