@@ -6,11 +6,15 @@
 //   crater material --deck examples/materials/steel_jc.toml --material steel
 //       --path pure_shear --rate 1e5 --temperature 293 --strain 1.0 -o out/steel
 //   crater material --deck ... --material steel --sweep rate --plastic-strains 0,0.1,0.5 -o ...
+//   crater material examples/materials/edm3.toml --material edm3 --path oedometric
+//       --density 2100 --unload -o out/edm3          (POREQST, a [porosity] table)
 //
-// Writes OUTDIR/material.csv (path) or OUTDIR/sweep_<kind>.csv, and OUTDIR/material.toml (the
-// resolved [materials.NAME] table). Docs: docs/materials.md.
+// Writes OUTDIR/material.csv (path; POREQST paths also OUTDIR/surfaces.csv) or
+// OUTDIR/sweep_<kind>.csv, and OUTDIR/material.toml (the resolved [materials.NAME] table).
+// Docs: docs/materials.md.
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -20,6 +24,7 @@
 
 #include "app/commands.hpp"
 #include "io/atomic_file.hpp"
+#include "materials/porosity/porous_path.hpp"
 #include "materials/strength/material_point.hpp"
 #include "setup/deck.hpp"
 #include "setup/deck_sections.hpp"
@@ -37,6 +42,8 @@ struct MaterialArgs {
   bool adiabatic = false;
   double pressure = std::nan("");  // NaN: not given
   double energy = std::nan("");
+  double density = std::nan("");  // porous paths: the density the confined loading reaches
+  bool unload = false;
   std::vector<double> plastic_strains{0.0, 0.1, 0.5};
   double from = std::nan(""), to = std::nan("");
   int points = 81;
@@ -145,6 +152,95 @@ void write_path(const MaterialArgs& a, const Material& m, const std::filesystem:
       (dir / "material.csv").string());
 }
 
+// POREQST's surfaces in the (rho, P) plane at the path's initial energy, no deviator (the paper's
+// figure 5): the virgin elastic line and intermediate surfaces P_i (eq. 2.5) where they lie
+// between the re-opening curve and the compaction surface, below which the dense EOS takes over
+// (NaN elsewhere), Sigma_c f (eq. 2.7), sigma_o (eq. 2.8) and the dense P_s (eq. 2.2).
+void write_surfaces(const Material& mat, const std::vector<porosity::PorousPoint>& pts, double sie,
+                    const std::filesystem::path& file) {
+  const auto& m = *mat.porosity;
+  std::vector<double> rho_i;
+  for (int k = 0; k <= 4; ++k) rho_i.push_back(m.rho0 + 0.25 * k * (m.rho_s - m.rho0));
+  double lo = m.rho0, hi = m.rho_s;
+  for (std::size_t k = 0; k < pts.size(); ++k) {
+    lo = std::min(lo, pts[k].rho);
+    hi = std::max(hi, pts[k].rho);
+    // The intermediate surface each leg ends on.
+    const bool leg_end = k + 1 == pts.size() || pts[k + 1].leg != pts[k].leg;
+    if (leg_end && std::none_of(rho_i.begin(), rho_i.end(),
+                                [&](double r) { return std::abs(r - pts[k].rho_i) < 0.01; }))
+      rho_i.push_back(pts[k].rho_i);
+  }
+  lo *= 0.95;
+  hi *= 1.1;
+  std::string csv = "rho,compaction_stress,reopening,dense";
+  for (std::size_t k = 0; k < rho_i.size(); ++k)
+    csv += k == 0 ? std::string(",elastic") : fmt::format(",intermediate_{:.6g}", rho_i[k]);
+  csv += '\n';
+  const double f = m.softening(sie);
+  const int n = 400;
+  for (int j = 0; j <= n; ++j) {
+    const double rho = lo + (hi - lo) * j / n;
+    const double sigma_c = m.compaction_stress(rho) * f;
+    const double sigma_o = -m.P_l * (rho / m.rho_1) * f;
+    const double ps = eos::evaluate(mat.eos, rho, sie).p;
+    csv += fmt::format("{},{},{},{}", g(rho), g(sigma_c), g(sigma_o), g(ps));
+    for (double ri : rho_i) {
+      const double pi = porosity::intermediate_pressure(m, rho, sie, ri);
+      const bool on = pi >= sigma_o && pi <= sigma_c && pi >= ps;
+      csv += ',';
+      csv += on ? g(pi) : std::string("nan");
+    }
+    csv += '\n';
+  }
+  io::write_file_atomic(file, csv);
+}
+
+// A porous material's uniaxial-strain paths (materials/porosity/porous_path.hpp).
+void write_porous_path(const MaterialArgs& a, const Material& m, const std::filesystem::path& dir) {
+  porosity::PorousPathOptions o;
+  o.path = a.path == "tension" ? porosity::PorousPath::tension : porosity::PorousPath::oedometric;
+  if (std::isnan(a.density)) {
+    if (o.path == porosity::PorousPath::oedometric)
+      throw BadInput(
+          "crater material: --path oedometric needs --density RHO (kg/m^3, the "
+          "density the confined loading reaches)");
+  } else {
+    o.density = a.density;
+  }
+  o.unload = a.unload;
+  o.steps = a.steps;
+  o.rate = a.rate;
+  o.sie0 = std::isnan(a.energy) ? 0.0 : a.energy;
+  std::vector<porosity::PorousPoint> pts;
+  try {
+    pts = porosity::integrate_porous_path(*m.porosity, m.eos, *m.strength, o);
+  } catch (const std::invalid_argument& e) {
+    throw BadInput(std::string("crater material: --path ") + a.path + ": " + e.what());
+  }
+  std::string csv =
+      "time,leg,exx,rho,rho_i,sie,P,axial_stress,S_xx,S_yy,S_zz,S_min,S_max,first_principal,"
+      "von_mises,yield,shear_modulus,eps_p,branch,damage,sigma_c,sigma_o\n";
+  for (const auto& q : pts)
+    csv += fmt::format("{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n",
+                       g(q.time), static_cast<int>(q.leg), g(q.exx), g(q.rho), g(q.rho_i), g(q.sie),
+                       g(q.P), g(q.axial), g(q.s.xx), g(q.s.yy), g(q.s.zz()), g(q.s_min),
+                       g(q.s_max), g(q.first_principal), g(q.von_mises), g(q.yield),
+                       g(q.shear_modulus), g(q.eps_p), static_cast<int>(q.branch), g(q.damage),
+                       g(q.sigma_c), g(q.sigma_o));
+  io::write_file_atomic(dir / "material.csv", csv);
+  write_surfaces(m, pts, o.sie0, dir / "surfaces.csv");
+  const auto& end = pts.back();
+  static const char* kBranch[] = {"elastic", "re-opening", "compaction", "dense", "failed"};
+  std::cout << fmt::format(
+      "crater material: {} {}{}{}, {} points: end rho = {:.6g} kg/m^3, rho_i = {:.6g} kg/m^3, "
+      "P = {:.4g} Pa, axial stress = {:.4g} Pa, first principal = {:.4g} Pa, branch {} -> {}\n",
+      m.name, a.path, o.density > 0.0 ? fmt::format(" via {:g} kg/m^3", o.density) : "",
+      o.path == porosity::PorousPath::oedometric && o.unload ? " and unloading" : "", pts.size(),
+      end.rho, end.rho_i, end.P, end.axial, end.first_principal,
+      kBranch[static_cast<int>(end.branch)], (dir / "material.csv").string());
+}
+
 // Flow stress Y(x) at each plastic strain, x = rate, temperature or pressure.
 void write_sweep(const MaterialArgs& a, const Material& m, const std::filesystem::path& dir) {
   const auto& model = *m.strength;
@@ -216,11 +312,20 @@ void add_material_command(CLI::App& app, CommandContext& ctx) {
       ->check(CLI::IsMember({"elastic_plastic", "johnson_cook", "pressure_dependent"}));
   add_set_option(*cmd, a->sets);
   cmd->add_option("-o,--outdir", a->outdir, "Output directory")->capture_default_str();
-  cmd->add_option("--path", a->path,
-                  "Strain path: pure_shear (d eps_xy only, no volume change) or uniaxial_strain "
-                  "(compression along x, the EOS gives the pressure)")
-      ->check(CLI::IsMember({"pure_shear", "uniaxial_strain"}))
-      ->capture_default_str();
+  CLI::Option* path_opt =
+      cmd->add_option("--path", a->path,
+                      "Strain path: pure_shear (d eps_xy only, no volume change) or "
+                      "uniaxial_strain (compression along x, the EOS gives the pressure); for a "
+                      "material with a [porosity] table (POREQST): oedometric (confined "
+                      "compression to --density, default for such materials) or tension "
+                      "(extension until pore re-opening or failure, after loading to --density "
+                      "and unloading when --density is given)")
+          ->check(CLI::IsMember({"pure_shear", "uniaxial_strain", "oedometric", "tension"}))
+          ->capture_default_str();
+  cmd->add_option("--density", a->density,
+                  "POREQST paths: the density the confined loading reaches, kg/m^3 (> rho0)");
+  cmd->add_flag("--unload", a->unload,
+                "POREQST oedometric path: unload to zero axial stress after the loading");
   cmd->add_option("--rate", a->rate,
                   "Equivalent strain rate sqrt(2/3 de:de)/dt, 1/s (also the rate of the "
                   "temperature/pressure sweeps)")
@@ -258,16 +363,32 @@ void add_material_command(CLI::App& app, CommandContext& ctx) {
   cmd->add_option("--points", a->points, "Sweep points")
       ->check(CLI::Range(1, 1000000))
       ->capture_default_str();
-  cmd->callback([a, &ctx] {
+  cmd->callback([a, path_opt, &ctx] {
     try {
       toml::table resolved;
       const Material m = load_material(*a, resolved);
+      const bool porous_path = a->path == "oedometric" || a->path == "tension";
+      if (m.porosity && a->sweep.empty()) {
+        if (path_opt->count() == 0) a->path = "oedometric";
+        if (!(a->path == "oedometric" || a->path == "tension"))
+          throw BadInput(fmt::format(
+              "crater material: --path {}: materials.{} is porous ([materials.{}.porosity]); "
+              "its paths are oedometric and tension",
+              a->path, m.name, m.name));
+      } else if (porous_path && a->sweep.empty()) {
+        throw BadInput(fmt::format(
+            "crater material: --path {} needs a porous material (a [materials.{}.porosity] "
+            "table)",
+            a->path, m.name));
+      }
       const std::filesystem::path dir(a->outdir);
       std::filesystem::create_directories(dir);
       std::ostringstream os;
       os << toml::table{{"materials", resolved}} << '\n';
       io::write_file_atomic(dir / "material.toml", os.str());
-      if (a->sweep.empty())
+      if (a->sweep.empty() && m.porosity)
+        write_porous_path(*a, m, dir);
+      else if (a->sweep.empty())
         write_path(*a, m, dir);
       else
         write_sweep(*a, m, dir);
