@@ -184,7 +184,10 @@ TEST_F(PorousMaterialCli, TensionWithoutFailureStopsOnTheReopeningCurve) {
   EXPECT_EQ(end.at("branch"), 1.0);  // re-opening, clamped: P = sigma_o + S_max
   EXPECT_EQ(end.at("damage"), 0.0);
   EXPECT_NEAR(end.at("P"), end.at("sigma_o") + end.at("S_max"), 1e-6 * kPl);
-  EXPECT_LE(end.at("rho_i"), kRho0);  // re-opened (the paper's update, now below rho0)
+  // The leg stops at the onset: the paper's update through the clamped point gives rho_i at
+  // (not above) rho0.
+  EXPECT_LE(end.at("rho_i"), kRho0);
+  EXPECT_GT(end.at("rho_i"), kRho0 - 0.01);
 }
 
 TEST_F(PorousMaterialCli, BadInputExits2) {
