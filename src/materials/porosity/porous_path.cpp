@@ -119,7 +119,7 @@ class Integrator {
       // A leg that must end on intact material (unloading: eps_p > eps_g leaves no tensile
       // strength, so the material fails as the axial stress crosses zero) ends just before.
       if (q.branch == Branch::failed && !keep_before) {
-        out.push_back(before);
+        if (lo > 0.0) out.push_back(before);  // (lo = 0: `before` is out.back() already)
         return;
       }
       if (keep_before && lo > 0.0) out.push_back(before);
