@@ -1,7 +1,8 @@
 #pragma once
 // POREQST, the porous-material model of the founding paper (its eqs. 2.2-2.8 and the algorithm
 // of its figure 4; DESIGN §4), for EDM3 graphite: pure functions of one material point
-// (poreqst.cpp), shared by the solver (lagrange/material_point_state.hpp) and `crater material`.
+// (poreqst.cpp), shared by the solver (lagrange/material_response.hpp) and `crater material`
+// (porous_path.hpp).
 //
 // State per material in a cell: the density rho, the specific internal energy e, the
 // intermediate-surface density rho_i (the zero-pressure, zero-energy density of the porous
