@@ -3,7 +3,11 @@
 // from its checkpoint (its resolved deck, --set still applies). Exit 0 when the run completes,
 // 1 when it fails, 2 on bad input.
 #include <fmt/format.h>
+#include <nlohmann/json.hpp>
 
+#include <cmath>
+#include <cstdio>
+#include <fstream>
 #include <iostream>
 #include <memory>
 
@@ -25,13 +29,30 @@ struct RunArgs {
   int threads = 0;
 };
 
+// The study's headline numbers (summary.json, docs/diagnostics.md) on one line of stdout.
+void print_impact_result(const std::filesystem::path& outdir) {
+  std::ifstream in(outdir / "summary.json");
+  const auto j = nlohmann::json::parse(in, nullptr, false);
+  if (j.is_discarded() || !j.contains("ppd_over_dp")) return;
+  auto num = [&](const char* k) { return j.value(k, std::nan("")); };
+  std::printf(
+      "impact: PPD/d_p = %.3f (PPD %.4g mm), crater diameter/d_p = %.3f (%.4g mm), crater "
+      "depth %.4g mm, projectile %s (damaged mass fraction %.3g), max strain rate %.3g /s\n",
+      num("ppd_over_dp"), 1e3 * num("ppd_m"), num("crater_diameter_over_dp"),
+      1e3 * num("crater_diameter_m"), 1e3 * num("crater_depth_m"),
+      j.value("projectile_failed", false) ? "failed" : "intact",
+      num("projectile_damaged_mass_fraction"), num("max_strain_rate"));
+  std::fflush(stdout);
+}
+
 int run(const Problem& p, const RunArgs& a) {
   RunOptions opts;
   opts.outdir = a.outdir;
   opts.max_steps = a.max_steps;
   if (!a.restart.empty()) opts.restart = std::filesystem::path(a.restart) / "checkpoint.h5";
-  diagnostics::attach_impact_diagnostics(p, opts);
+  const bool impact = diagnostics::attach_impact_diagnostics(p, opts);
   const RunReport report = run_problem(p, opts);
+  if (impact) print_impact_result(opts.outdir);
   if (report.status != "completed")
     std::cerr << "crater run: " << report.status << ": " << report.reason << '\n';
   return report.status == "completed" ? kExitOk : kExitRunFailed;
