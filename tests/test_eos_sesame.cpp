@@ -10,11 +10,13 @@
 #include <cstdio>
 #include <fstream>
 #include <functional>
+#include <sstream>
 #include <string>
 #include <vector>
 
 #include "materials/eos/mie_gruneisen.hpp"
 #include "materials/eos/sesame_table.hpp"
+#include "support/sesame_text.hpp"
 
 namespace crater::eos {
 namespace {
@@ -119,26 +121,12 @@ TEST(SesameEos, MieGruneisenTableSoundSpeedAndReference) {
 
 // ---- malformed files ----
 
+using testing::small301;
 std::string fmt_words(const std::vector<double>& w) {
-  std::string out;
-  char buf[32];
-  for (std::size_t k = 0; k < w.size(); ++k) {
-    std::snprintf(buf, sizeof buf, "%22.15E", w[k]);
-    out += buf;
-    if (k % 5 == 4 || k + 1 == w.size()) out += "\n";
-  }
-  return out;
+  return testing::sesame_words(w);
 }
-
 std::string header(int mat, int table, std::size_t n) {
-  char buf[80];
-  std::snprintf(buf, sizeof buf, " 0%6d%6d%6zu   r  250101\n", mat, table, n);
-  return buf;
-}
-
-// A valid 3 x 2 table 301 for material 77 (rho 1, 2, 3 g/cc; T 300, 600 K).
-std::vector<double> small301() {
-  return {3, 2, 1, 2, 3, 300, 600, 1, 2, 3, 4, 5, 6, 0.1, 0.2, 0.3, 0.4, 0.5, 0.6};
+  return testing::sesame_header(mat, table, n);
 }
 
 std::string write_temp(const std::string& name, const std::string& text) {
@@ -217,7 +205,7 @@ TEST(SesameEosErrors, NonMonotonicGrids) {
   expect_error(write_temp("rho", header(77, 301, w.size()) + fmt_words(w)), 77,
                {"line 2", "density grid not strictly increasing at index 1"});
   w = small301();
-  w[6] = 300;  // temperatures 300, 300
+  w[6] = 200;  // temperatures 200, 200
   expect_error(write_temp("temp", header(77, 301, w.size()) + fmt_words(w)), 77,
                {"line 3", "temperature grid not strictly increasing at index 1"});
 }
@@ -248,6 +236,62 @@ TEST(SesameEosErrors, SkipsOtherRecordsAndReadsFortranExponents) {
       write_temp("mixed", text + other + " 1    77   301    19   r\n" + body + " 2\n"), 77);
   EXPECT_EQ(t.data->rho.size(), 3u);
   EXPECT_DOUBLE_EQ(t.data->rho[2], 3000.0);
+}
+
+TEST(SesameEosErrors, MessagesNameTheMaterialAndEntry) {
+  auto w = small301();
+  w[3] = 0.5;
+  expect_error(write_temp("ctx", header(77, 301, w.size()) + fmt_words(w)), 77,
+               {"material 77, table 301: density grid not strictly increasing at index 1"});
+  std::string body = fmt_words(small301());
+  body.replace(body.find('\n') + 1 + 22, 22, "                 abcde");
+  expect_error(write_temp("ctx2", header(77, 301, 19) + body), 77,
+               {"line 3", "non-numeric token 'abcde' (word 7 of 19 of table 301, material 77)"});
+}
+
+TEST(SesameEosErrors, EnergyDecreasingWithTemperature) {
+  auto w = small301();
+  w[17] = 0.05;  // E(rho = 2 g/cc): 0.2 MJ/kg at 200 K, then 0.05 at 600 K
+  expect_error(write_temp("edec", header(77, 301, w.size()) + fmt_words(w)), 77,
+               {"line 5",
+                "material 77, table 301: energy decreases with temperature at density "
+                "index 1 (2 g/cm^3): 0.2 MJ/kg at T = 200 K, then 0.05 MJ/kg at T = 600"});
+}
+
+TEST(SesameEosErrors, ValuesBeyondDoubleRangeInSI) {
+  auto w = small301();
+  w[8] = 1e300;  // 1e300 GPa = 1e309 Pa overflows
+  expect_error(write_temp("big", header(77, 301, w.size()) + fmt_words(w)), 77,
+               {"line 3", "pressure 1e+300 GPa at density index 1, temperature index 0 is beyond"});
+  w = small301();
+  w[4] = 1e307;  // 1e307 g/cc = 1e310 kg/m^3
+  expect_error(write_temp("bigrho", header(77, 301, w.size()) + fmt_words(w)), 77,
+               {"line 2", "density 1e+307 (grid index 2) is beyond the range of a double"});
+}
+
+TEST(SesameEosErrors, NoPositiveSoundSpeedAtTheReferenceState) {
+  auto w = small301();
+  for (int k = 7; k < 13; ++k) w[k] = 1.0;  // P = 1 GPa everywhere: dP/drho = dP/de = 0
+  expect_error(write_temp("c2", header(77, 301, w.size()) + fmt_words(w)), 77,
+               {"material 77, table 301: no positive sound speed at the reference state",
+                "rho = 1000 kg/m^3, T = 293 K", "c^2 = 0"});
+}
+
+TEST(SesameEosErrors, NotARegularFileAndOutOfRangeIds) {
+  expect_error(::testing::TempDir(), 1, {"not a regular file"});
+  expect_error("/dev/null", 1, {"/dev/null", "not a regular file"});
+  // A material id beyond int range is no header (it must not wrap around to a valid id).
+  const auto path = write_temp("bigid", " 0 4294967373   301    19\n" + fmt_words(small301()));
+  expect_error(path, 77, {"line 1", "expected a record header"});
+}
+
+TEST(SesameEosErrors, ReadsFromAStream) {
+  std::istringstream in(header(77, 301, 19) + fmt_words(small301()));
+  const SesameTable t = read_sesame(in, "in-memory", 77);
+  EXPECT_EQ(t.path, "in-memory");
+  EXPECT_EQ(t.data->T.size(), 2u);
+  std::istringstream bad(header(77, 301, 19) + "1.0\n");
+  EXPECT_THROW((void)read_sesame(bad, "in-memory", 77), std::runtime_error);
 }
 
 }  // namespace

@@ -66,7 +66,7 @@ std::optional<eos::Eos> read_eos(TableReader& r, const std::string& eos_name,
                                                {"T0", &LinearMieGruneisen::T0, nonneg}});
   if (eos_name == "tillotson") {
     auto t = read_fields<Tillotson>(r, {{"rho0", &Tillotson::rho0, pos},
-                                        {"A", &Tillotson::A, nonneg},
+                                        {"A", &Tillotson::A, pos},  // c^2(rho0, 0) = A / rho0
                                         {"B", &Tillotson::B, any},
                                         {"a", &Tillotson::a, nonneg},
                                         {"b", &Tillotson::b, nonneg},
@@ -100,6 +100,21 @@ std::optional<eos::Eos> read_eos(TableReader& r, const std::string& eos_name,
     }
   }
   return std::nullopt;
+}
+
+// Every EOS must give a finite pressure and a positive, finite sound speed at its reference state
+// (reference density, 293 K): parameters each in range can still combine to c^2 <= 0 or
+// overflow, and the first time step would then be meaningless.
+void check_reference_state(TableReader& r, const eos::Eos& e) {
+  constexpr double kTref = 293.0;
+  const double rho = eos::reference_density(e);
+  const double sie = eos::energy_from_temperature(e, rho, kTref);
+  const eos::Point pt = eos::evaluate(e, rho, sie);
+  if (std::isfinite(pt.p) && std::isfinite(pt.c2) && pt.c2 > 0.0) return;
+  r.fail("eos", fmt::format("{}: the {} parameters give p = {:g} Pa and c^2 = {:g} m^2/s^2 at the "
+                            "reference state (rho = {:g} kg/m^3, T = {:g} K, e = {:g} J/kg); "
+                            "c^2 must be positive and finite there",
+                            r.path(), eos::name(e), pt.p, pt.c2, rho, kTref, sie));
 }
 
 const std::vector<std::string> kStrengthNames = {"elastic_plastic", "johnson_cook",
@@ -257,7 +272,11 @@ void read_materials(TableReader r, Problem& p, const std::filesystem::path& deck
     Material mat;
     mat.name = e.name;
     if (eos_name) {
-      if (auto model = read_eos(m, *eos_name, deck_dir)) mat.eos = *model;
+      const std::size_t before = m.diagnostics().messages().size();
+      if (auto model = read_eos(m, *eos_name, deck_dir)) {
+        mat.eos = *model;
+        if (m.diagnostics().messages().size() == before) check_reference_state(m, mat.eos);
+      }
     }
     // Optional sub-tables: read (and echoed) only when present; absent = no strength / no
     // spall criterion (a fluid).

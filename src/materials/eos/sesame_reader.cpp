@@ -8,10 +8,19 @@
 // Table 301: nr, nt, nr densities (g/cm^3), nt temperatures (K), then nr*nt pressures (GPa) and
 // nr*nt specific energies (MJ/kg), density varying fastest; further arrays are ignored.
 // Table 201 (optional): zbar, abar, rho0 (g/cm^3), bulk modulus, thermal expansion coefficient.
+//
+// Checks (each a std::runtime_error naming the file, line, material and entry): the file exists,
+// is a regular file and parses; table 301's word count fits its grid; densities and temperatures
+// are >= 0 and strictly increasing (so only the first may be 0, as in many LANL tables); the
+// energy does not decrease with temperature at any density (the e -> T inversion of
+// sesame_table.cpp needs that); every value is finite in SI; and the table gives c^2 > 0 at its
+// reference state.
 #include <algorithm>
 #include <cctype>
+#include <climits>
 #include <cmath>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <memory>
 #include <optional>
@@ -19,6 +28,7 @@
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include "materials/eos/c2_floor.hpp"
@@ -56,6 +66,9 @@ std::optional<Header> parse_header(const std::string& line) {
   if (tok.size() < 4) return std::nullopt;
   for (int k = 1; k < 4; ++k)
     if (!parse_int(tok[k], v[k])) return std::nullopt;
+  // Material and table ids are ints: anything else is not a header (no silent wrap-around).
+  for (int k = 1; k < 3; ++k)
+    if (v[k] < 0 || v[k] > INT_MAX) return std::nullopt;
   return Header{static_cast<int>(v[0]), static_cast<int>(v[1]), static_cast<int>(v[2]), v[3]};
 }
 
@@ -85,19 +98,29 @@ bool parse_real(std::string s, double& out) {
   return *end == '\0' && std::isfinite(out);
 }
 
+[[noreturn]] void fail_file(const std::string& path, long line, const std::string& why) {
+  std::ostringstream m;
+  m << "SESAME file '" << path << "'";
+  if (line > 0) m << ", line " << line;
+  m << ": " << why;
+  throw std::runtime_error(m.str());
+}
+
 class Reader {
  public:
-  explicit Reader(const std::string& path) : path_(path), in_(path) {
-    if (!in_) fail(0, "cannot open file (missing or unreadable)");
+  Reader(std::istream& in, std::string path) : path_(std::move(path)), in_(in) {
+    if (!in_) fail(0, "cannot open file (unreadable)");
   }
 
+  // Messages about one record's contents start with its material and table (set_context).
   [[noreturn]] void fail(long line, const std::string& why) const {
-    std::ostringstream m;
-    m << "SESAME file '" << path_ << "'";
-    if (line > 0) m << ", line " << line;
-    m << ": " << why;
-    throw std::runtime_error(m.str());
+    fail_file(path_, line, context_ + why);
   }
+  void set_context(const Header& h) {
+    context_ =
+        "material " + std::to_string(h.material) + ", table " + std::to_string(h.table) + ": ";
+  }
+  void clear_context() { context_.clear(); }
 
   bool next_line(std::string& s) {
     if (!std::getline(in_, s)) return false;
@@ -170,12 +193,18 @@ class Reader {
         if (pos >= t.size()) {
           std::ostringstream m;
           m << "line has " << k << " numbers, expected " << want << " (after " << w.size() << " of "
-            << n << " words of table " << h.table << "): truncated data";
+            << n << " words of table " << h.table << ", material " << h.material
+            << "): truncated data";
           fail(line_, m.str());
         }
         const std::string field = s.substr(pos, static_cast<std::size_t>(width));
         double x = 0.0;
-        if (!parse_real(field, x)) fail(line_, "non-numeric token '" + trim(field) + "'");
+        if (!parse_real(field, x)) {
+          std::ostringstream m;
+          m << "non-numeric token '" << trim(field) << "' (word " << w.size() + 1 << " of " << n
+            << " of table " << h.table << ", material " << h.material << ")";
+          fail(line_, m.str());
+        }
         w.push_back(x);
         lines.push_back(line_);
       }
@@ -184,7 +213,8 @@ class Reader {
 
  private:
   std::string path_;
-  std::ifstream in_;
+  std::istream& in_;
+  std::string context_;
   long line_ = 0;
   std::string pending_;  // a header line read ahead by skip_record
 };
@@ -199,9 +229,14 @@ long as_count(const Reader& r, double x, long line, const char* what) {
 }
 
 void check_grid(const Reader& r, const std::vector<double>& w, const std::vector<long>& lines,
-                std::size_t start, std::size_t n, const char* what) {
+                std::size_t start, std::size_t n, const char* what, double to_si) {
   for (std::size_t k = 0; k < n; ++k) {
     const double x = w[start + k];
+    if (!std::isfinite(x * to_si)) {
+      std::ostringstream m;
+      m << what << " " << x << " (grid index " << k << ") is beyond the range of a double in SI";
+      r.fail(lines[start + k], m.str());
+    }
     if (x < 0.0) {
       std::ostringstream m;
       m << "negative " << what << " " << x << " (grid index " << k << ")";
@@ -214,6 +249,32 @@ void check_grid(const Reader& r, const std::vector<double>& w, const std::vector
       r.fail(lines[start + k], m.str());
     }
   }
+}
+
+// Every P and E entry finite in SI, and E(rho_i, T_j) non-decreasing in j at every density i.
+void check_surfaces(const Reader& r, const std::vector<double>& w, const std::vector<long>& lines,
+                    std::size_t nr, std::size_t nt) {
+  const std::size_t t0 = 2 + nr, p0 = t0 + nt, e0 = p0 + nr * nt;
+  for (std::size_t j = 0; j < nt; ++j)
+    for (std::size_t i = 0; i < nr; ++i) {
+      const std::size_t k = j * nr + i;
+      for (const auto& [start, scale, what, unit] :
+           {std::tuple{p0, kGPa, "pressure", "GPa"}, std::tuple{e0, kMJkg, "energy", "MJ/kg"}})
+        if (!std::isfinite(w[start + k] * scale)) {
+          std::ostringstream m;
+          m << what << " " << w[start + k] << " " << unit << " at density index " << i
+            << ", temperature index " << j << " is beyond the range of a double in SI";
+          r.fail(lines[start + k], m.str());
+        }
+      if (j > 0 && w[e0 + k] < w[e0 + k - nr]) {
+        std::ostringstream m;
+        m << "energy decreases with temperature at density index " << i << " (" << w[2 + i]
+          << " g/cm^3): " << w[e0 + k - nr] << " MJ/kg at T = " << w[t0 + j - 1] << " K, then "
+          << w[e0 + k] << " MJ/kg at T = " << w[t0 + j]
+          << " K (the energy must not decrease with temperature)";
+        r.fail(lines[e0 + k], m.str());
+      }
+    }
 }
 
 std::string join(const std::set<int>& s) {
@@ -245,7 +306,20 @@ double reference_density_of(const std::shared_ptr<const SesameData>& data, doubl
 }  // namespace
 
 SesameTable read_sesame(const std::string& path, int material_id) {
-  Reader r(path);
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  const fs::file_status st = fs::status(path, ec);
+  if (!fs::exists(st)) fail_file(path, 0, "cannot open file: it does not exist");
+  // A directory, FIFO or device (/dev/zero, /dev/stdin) would read forever or not at all.
+  if (!fs::is_regular_file(st))
+    fail_file(path, 0, "cannot open file: not a regular file (a directory or device)");
+  std::ifstream in(path, std::ios::binary);
+  if (!in) fail_file(path, 0, "cannot open file (unreadable)");
+  return read_sesame(in, path, material_id);
+}
+
+SesameTable read_sesame(std::istream& in, const std::string& path, int material_id) {
+  Reader r(in, path);
   std::set<int> materials, tables;
   std::vector<double> w;
   std::vector<long> lines;
@@ -267,24 +341,31 @@ SesameTable read_sesame(const std::string& path, int material_id) {
     if (h->table == 201) {
       r.read_words(h->words, *h, w, lines);
       if (w.size() >= 3 && w[2] > 0.0) rho0_201 = w[2] * kGcc;
+      if (!std::isfinite(rho0_201)) {
+        r.set_context(*h);
+        std::ostringstream m;
+        m << "reference density " << w[2] << " g/cm^3 is beyond the range of a double in SI";
+        r.fail(lines[2], m.str());
+      }
       continue;
     }
     // Table 301: read the whole record, then check its layout.
     r.read_words(h->words, *h, w, lines);
-    if (w.size() < 2)
-      r.fail(header_line, "table 301 word count " + std::to_string(h->words) + " < 2");
+    r.set_context(*h);
+    if (w.size() < 2) r.fail(header_line, "word count " + std::to_string(h->words) + " < 2");
     const long nr = as_count(r, w[0], lines[0], "number of densities nr");
     const long nt = as_count(r, w[1], lines[1], "number of temperatures nt");
     const long need = 2 + nr + nt + 2 * nr * nt;
     if (h->words < need) {
       std::ostringstream m;
-      m << "table 301 word count " << h->words << " is less than the " << need
-        << " words that nr = " << nr << ", nt = " << nt << " need (2 + nr + nt + 2 nr nt)";
+      m << "word count " << h->words << " is less than the " << need << " words that nr = " << nr
+        << ", nt = " << nt << " need (2 + nr + nt + 2 nr nt)";
       r.fail(header_line, m.str());
     }
     const auto unr = static_cast<std::size_t>(nr), unt = static_cast<std::size_t>(nt);
-    check_grid(r, w, lines, 2, unr, "density");
-    check_grid(r, w, lines, 2 + unr, unt, "temperature");
+    check_grid(r, w, lines, 2, unr, "density", kGcc);
+    check_grid(r, w, lines, 2 + unr, unt, "temperature", 1.0);
+    check_surfaces(r, w, lines, unr, unt);
     const std::size_t p0 = 2 + unr + unt, e0 = p0 + unr * unt;
     data->rho.resize(unr);
     data->T.resize(unt);
@@ -297,6 +378,7 @@ SesameTable read_sesame(const std::string& path, int material_id) {
       data->E[k] = w[e0 + k] * kMJkg;
     }
     found301 = true;
+    r.clear_context();
   }
   if (materials.count(material_id) == 0)
     r.fail(0, "no material " + std::to_string(material_id) +
@@ -311,7 +393,14 @@ SesameTable read_sesame(const std::string& path, int material_id) {
   const double c2_ref = sesame_eval_unfloored(*data, data->rho_ref,
                                               probe.energy_from_temperature(data->rho_ref, T_ref))
                             .c2;
-  data->c2_floor = c2_ref > 0.0 ? kC2FloorFraction * c2_ref : 1.0;
+  if (!(c2_ref > 0.0) || !std::isfinite(c2_ref)) {
+    std::ostringstream m;
+    m << "material " << material_id << ", table 301: no positive sound speed at the reference "
+      << "state (rho = " << data->rho_ref << " kg/m^3, T = " << T_ref << " K): c^2 = " << c2_ref
+      << " m^2/s^2";
+    r.fail(0, m.str());
+  }
+  data->c2_floor = kC2FloorFraction * c2_ref;
   return {data, path};
 }
 

@@ -3,6 +3,7 @@
 // temperature grid), read by read_sesame (sesame_reader.cpp) and evaluated by bilinear
 // interpolation in (rho, T) (sesame_table.cpp). Units in memory are SI; the file's g/cm^3, K,
 // GPa and MJ/kg are converted on read. Outside the table rho and T are clamped to its edges.
+#include <istream>
 #include <memory>
 #include <string>
 #include <vector>
@@ -20,7 +21,7 @@ struct SesameData {
   // Reference (zero-pressure) density: table 201's rho0 when the file has one, else the
   // zero-pressure density on the 293 K isotherm, else the smallest positive table density.
   double rho_ref = 0.0;
-  // c^2 floor (m^2/s^2): 1e-4 times c^2 at (rho_ref, 293 K), or 1 m^2/s^2 if that is not > 0.
+  // c^2 floor (m^2/s^2): 1e-4 times c^2 at (rho_ref, 293 K), which the reader requires > 0.
   double c2_floor = 1.0;
 };
 
@@ -35,9 +36,15 @@ struct SesameTable {
   [[nodiscard]] double reference_density() const;
 };
 
-// Reads table 301 of `material_id` from a SESAME ASCII file (throws std::runtime_error with the
-// file, line and reason on any problem).
+// Reads table 301 of `material_id` from a SESAME ASCII file. Throws std::runtime_error naming the
+// file, the line, the material and the entry on any problem: a missing or non-regular file, a
+// malformed record, a truncated or non-numeric entry, a word count that does not fit the grid,
+// grids (densities >= 0, temperatures >= 0) not strictly increasing, energy decreasing with
+// temperature, values beyond double range in SI, or no positive sound speed at the reference
+// state.
 SesameTable read_sesame(const std::string& path, int material_id);
+// The same from a stream; `name` stands for the file in messages and SesameTable::path.
+SesameTable read_sesame(std::istream& in, const std::string& name, int material_id);
 
 // c^2 of the interpolant without the floor (used by the reader to set the floor; tests).
 [[nodiscard]] Point sesame_eval_unfloored(const SesameData& d, double rho, double e);
