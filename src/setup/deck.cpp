@@ -101,7 +101,7 @@ void apply_override(toml::table& deck, std::string_view assignment,
 }
 
 Problem parse_deck(std::string_view text, const std::vector<std::string>& overrides,
-                   const std::filesystem::path& deck_path) {
+                   const std::filesystem::path& deck_path, std::size_t max_cells) {
   const std::string file = deck_path.string();
   toml::table deck;
   try {
@@ -119,7 +119,7 @@ Problem parse_deck(std::string_view text, const std::vector<std::string>& overri
   Problem p;
   TableReader root(&deck, &p.resolved, "", diag);
   setup::read_problem(root.table("problem"), p, deck_path.stem().string());
-  setup::read_mesh(root.table("mesh"), p);
+  setup::read_mesh(root.table("mesh"), p, max_cells);
   if (!root.has("time")) root.fail("time", "time: required table is missing ([time] with end)");
   setup::read_time(root.table("time"), p.time);
   setup::read_numerics(root.table("numerics"), p.numerics);

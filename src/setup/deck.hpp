@@ -2,6 +2,7 @@
 // Reading a TOML deck into a ready-to-run Problem (schema: docs/deck.md).
 #include <toml++/toml.h>
 
+#include <cstddef>
 #include <filesystem>
 #include <stdexcept>
 #include <string>
@@ -25,9 +26,15 @@ struct DeckError : std::runtime_error {
 Problem load_deck(const std::filesystem::path& file,
                   const std::vector<std::string>& overrides = {});
 
+// The largest mesh (interior cells) a deck may ask for: beyond it the initial state alone would
+// take tens of GB, so the deck is refused before any allocation.
+inline constexpr std::size_t kMaxDeckCells = 100'000'000;
+
 // The same from deck text; `deck_path` names it in messages and sets the stem and directory.
+// `max_cells` lowers the mesh limit (the fuzz target keeps each input cheap with it).
 Problem parse_deck(std::string_view text, const std::vector<std::string>& overrides = {},
-                   const std::filesystem::path& deck_path = "deck.toml");
+                   const std::filesystem::path& deck_path = "deck.toml",
+                   std::size_t max_cells = kMaxDeckCells);
 
 // Applies one "dotted.key=value" override to a parsed deck: the value is parsed as a TOML value
 // (number, bool, string, array, inline table), else taken as a bare string; missing tables on

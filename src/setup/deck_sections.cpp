@@ -91,6 +91,11 @@ std::optional<AxisSpec> read_axis(TableReader& mesh, std::string_view key,
            fmt::format("{}.hi = {:g}: must exceed {}.lo = {:g}", a.path(), s.hi, a.path(), s.lo));
     return std::nullopt;
   }
+  if (!std::isfinite((s.hi - s.lo) + s.extend_lo + s.extend_hi)) {
+    a.fail("hi",
+           fmt::format("{}: the axis length hi - lo + extend_lo + extend_hi overflows", a.path()));
+    return std::nullopt;
+  }
   if (a.has("cells") && a.has("cell_size")) {
     a.fail("cell_size", fmt::format("{}: give cells or cell_size, not both", a.path()));
     return std::nullopt;
@@ -128,7 +133,7 @@ std::optional<AxisSpec> read_axis(TableReader& mesh, std::string_view key,
 
 }  // namespace
 
-void read_mesh(TableReader r, Problem& p) {
+void read_mesh(TableReader r, Problem& p, std::size_t max_cells) {
   const auto global = r.optional_number("cell_size", Range::positive());
   const bool rz = p.mesh.geometry == Geometry::axisymmetric;
   const auto sx = read_axis(r, "x", global, rz);
@@ -136,7 +141,31 @@ void read_mesh(TableReader r, Problem& p) {
   r.finish();
   if (!sx || !sy) return;
   try {
-    p.mesh = Mesh(p.mesh.geometry, build_axis(*sx), build_axis(*sy));
+    const auto xn = build_axis(*sx), yn = build_axis(*sy);
+    const std::size_t nx = xn.size() - 1, ny = yn.size() - 1;
+    if (nx * ny > max_cells) {
+      r.diagnostics().error(r.input(), fmt::format("mesh: {} x {} = {} cells, more than the "
+                                                   "allowed {}",
+                                                   nx, ny, nx * ny, max_cells));
+      return;
+    }
+    p.mesh = Mesh(p.mesh.geometry, xn, yn);
+    // Coordinates of an unphysical size can make cell volumes overflow or underflow to 0.
+    const Mesh& m = p.mesh;
+    for (int j = 0; j < m.ny; ++j)
+      for (int i = 0; i < m.nx; ++i) {
+        const double vol = m.volume[m.cell(i, j)];
+        if (!(vol > 0.0) || !std::isfinite(vol)) {
+          r.diagnostics().error(r.input(), fmt::format("mesh: cell ({}, {}) has volume {:g} m^3 "
+                                                       "(coordinates too large or cells too "
+                                                       "small for double precision)",
+                                                       i, j, vol));
+          const Geometry g = p.mesh.geometry;
+          p.mesh = Mesh{};
+          p.mesh.geometry = g;
+          return;
+        }
+      }
   } catch (const std::exception& e) {
     r.diagnostics().error(r.input(), fmt::format("mesh: {}", e.what()));
   }

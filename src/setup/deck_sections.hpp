@@ -1,6 +1,7 @@
 #pragma once
 // Internal to the deck reader: one function per deck section, each reading through a
 // TableReader into the Problem (errors go to the reader's Diagnostics).
+#include <cstddef>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -21,7 +22,8 @@ struct Entry {
 std::vector<Entry> in_deck_order(const toml::table& t, const std::string& deck_file);
 
 void read_problem(TableReader r, Problem& p, const std::string& default_name);
-void read_mesh(TableReader r, Problem& p);
+// Refuses meshes of more than `max_cells` interior cells before allocating them.
+void read_mesh(TableReader r, Problem& p, std::size_t max_cells);
 void read_time(TableReader r, TimeControls& t);
 void read_numerics(TableReader r, Numerics& n);
 void read_output(TableReader r, OutputControls& o);
