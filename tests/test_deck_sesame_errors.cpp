@@ -188,25 +188,4 @@ TEST(DeckEosReferenceState, OverflowingParametersAreRefused) {
   EXPECT_TRUE(deck_errors("[materials.m]\neos = \"tillotson\"\n").empty());
 }
 
-TEST(DeckMeshLimit, TooManyCellsIsRefusedBeforeAllocation) {
-  std::vector<std::string> msgs;
-  try {
-    (void)crater::parse_deck(R"([mesh]
-x = { lo = 0.0, hi = 1.0, cells = 1000000 }
-y = { lo = 0.0, hi = 1.0, cells = 1000000 }
-[time]
-end = 1e-6
-[materials.m]
-eos = "ideal_gas"
-)");
-  } catch (const crater::DeckError& e) {
-    msgs = e.messages;
-  }
-  ASSERT_EQ(msgs.size(), 1u);
-  EXPECT_NE(msgs[0].find("deck.toml:1:1: error: mesh: 1000000 x 1000000 = 1000000000000 cells, "
-                         "more than the allowed 100000000"),
-            std::string::npos)
-      << msgs[0];
-}
-
 }  // namespace

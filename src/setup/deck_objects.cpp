@@ -56,6 +56,15 @@ bool read_state(TableReader& r, Object& ob, const Material& mat) {
     } else {
       ob.sie = e.value_or(0.0);
       if (!e) r.echo("sie", 0.0);
+      // A given energy below the EOS's zero of temperature is as unphysical as a negative
+      // pressure-derived one (energy_from_pressure refuses that too).
+      const double T_of_e = e ? eos::temperature(mat.eos, ob.rho, *e) : 0.0;
+      if (e && !(T_of_e >= 0.0)) {
+        r.fail("sie", fmt::format("{} = {:g}: gives temperature {:g} K for material {} ({}); "
+                                  "allowed: an energy with T >= 0",
+                                  r.key_path("sie"), *e, T_of_e, mat.name, eos::name(mat.eos)));
+        return false;
+      }
     }
   } catch (const std::exception& ex) {
     r.fail(p ? "pressure" : "temperature",

@@ -91,9 +91,13 @@ std::optional<AxisSpec> read_axis(TableReader& mesh, std::string_view key,
            fmt::format("{}.hi = {:g}: must exceed {}.lo = {:g}", a.path(), s.hi, a.path(), s.lo));
     return std::nullopt;
   }
-  if (!std::isfinite((s.hi - s.lo) + s.extend_lo + s.extend_hi)) {
-    a.fail("hi",
-           fmt::format("{}: the axis length hi - lo + extend_lo + extend_hi overflows", a.path()));
+  // The mesh's ghost nodes mirror the outer cells (up to 3x the largest |coordinate|): those,
+  // and the axis length, must stay finite.
+  const double x_lo = s.lo - s.extend_lo, x_hi = s.hi + s.extend_hi;
+  if (!std::isfinite(3.0 * std::max(std::abs(x_lo), std::abs(x_hi)))) {
+    a.fail("hi", fmt::format("{}: the axis from lo - extend_lo = {:g} to hi + extend_hi = {:g} m "
+                             "is too long for double precision",
+                             a.path(), x_lo, x_hi));
     return std::nullopt;
   }
   if (a.has("cells") && a.has("cell_size")) {
