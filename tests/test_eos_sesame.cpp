@@ -261,12 +261,14 @@ TEST(SesameEosErrors, EnergyDecreasingWithTemperature) {
 TEST(SesameEosErrors, ValuesBeyondDoubleRangeInSI) {
   auto w = small301();
   w[8] = 1e300;  // 1e300 GPa = 1e309 Pa overflows
-  expect_error(write_temp("big", header(77, 301, w.size()) + fmt_words(w)), 77,
-               {"line 3", "pressure 1e+300 GPa at density index 1, temperature index 0 is beyond"});
+  expect_error(
+      write_temp("big", header(77, 301, w.size()) + fmt_words(w)), 77,
+      {"line 3", "pressure 1e+300 GPa at density index 1, temperature index 0 is out of range"});
   w = small301();
   w[4] = 1e307;  // 1e307 g/cc = 1e310 kg/m^3
-  expect_error(write_temp("bigrho", header(77, 301, w.size()) + fmt_words(w)), 77,
-               {"line 2", "density 1e+307 (grid index 2) is beyond the range of a double"});
+  expect_error(
+      write_temp("bigrho", header(77, 301, w.size()) + fmt_words(w)), 77,
+      {"line 2", "density 1e+307 (grid index 2) is out of range (|value| <= 1e+300 in SI)"});
 }
 
 TEST(SesameEosErrors, NoPositiveSoundSpeedAtTheReferenceState) {
@@ -292,6 +294,26 @@ TEST(SesameEosErrors, ReadsFromAStream) {
   EXPECT_EQ(t.data->T.size(), 2u);
   std::istringstream bad(header(77, 301, 19) + "1.0\n");
   EXPECT_THROW((void)read_sesame(bad, "in-memory", 77), std::runtime_error);
+}
+
+// Found by fuzz/fuzz_sesame.cpp: a table the reader accepts (a pressure of -1.2e201 GPa, within
+// range) whose interpolant's c^2 overflowed to inf at some states. eval now caps c^2 at c_light^2
+// and floors NaN, so every state of an accepted table evaluates finite.
+TEST(SesameEos, FuzzFoundOverflowEvaluatesFinite) {
+  const SesameTable t = read_sesame(kData + "fuzz_sesame_c2_overflow.ses", 9005);
+  const SesameData& d = *t.data;
+  int capped = 0;
+  for (double rho : {d.rho.front(), t.reference_density(), 0.5 * (d.rho[0] + d.rho[1]),
+                     d.rho.back(), 2.0 * d.rho.back(), 1e-30})
+    for (double T : {d.T.front(), 293.0, 0.5 * (d.T[1] + d.T[2]), d.T.back(), 1e6}) {
+      const double e = t.energy_from_temperature(rho, T);
+      const Point pt = t.eval(rho, e);
+      EXPECT_TRUE(std::isfinite(e) && std::isfinite(pt.p)) << rho << " " << T;
+      EXPECT_GE(pt.c2, d.c2_floor) << rho << " " << T;
+      EXPECT_LE(pt.c2, kSesameC2Max) << rho << " " << T;
+      capped += pt.c2 == kSesameC2Max ? 1 : 0;
+    }
+  EXPECT_GT(capped, 0);  // the overflow is real: some states hit the ceiling
 }
 
 }  // namespace

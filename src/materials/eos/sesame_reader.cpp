@@ -13,8 +13,8 @@
 // is a regular file and parses; table 301's word count fits its grid; densities and temperatures
 // are >= 0 and strictly increasing (so only the first may be 0, as in many LANL tables); the
 // energy does not decrease with temperature at any density (the e -> T inversion of
-// sesame_table.cpp needs that); every value is finite in SI; and the table gives c^2 > 0 at its
-// reference state.
+// sesame_table.cpp needs that); every value is within +-1e300 in SI; and the table gives a sound
+// speed at its reference state, 0 < c^2 <= c_light^2.
 #include <algorithm>
 #include <cctype>
 #include <climits>
@@ -42,6 +42,13 @@ constexpr double kGcc = 1000.0;  // g/cm^3 -> kg/m^3
 constexpr double kGPa = 1e9;     // GPa -> Pa
 constexpr double kMJkg = 1e6;    // MJ/kg -> J/kg
 constexpr double kTref = 293.0;  // K, isotherm used for the reference density and c^2 floor
+// Largest |value| accepted in SI: far above any physical state, and small enough that the
+// differences the interpolation takes (x[i+1] - x[i], e - E) cannot overflow.
+constexpr double kMaxMagnitude = 1e300;
+
+bool in_range(double x_si) {
+  return std::abs(x_si) <= kMaxMagnitude;
+}  // false for NaN, inf
 
 struct Header {
   int flag = 0, material = 0, table = 0;
@@ -232,9 +239,10 @@ void check_grid(const Reader& r, const std::vector<double>& w, const std::vector
                 std::size_t start, std::size_t n, const char* what, double to_si) {
   for (std::size_t k = 0; k < n; ++k) {
     const double x = w[start + k];
-    if (!std::isfinite(x * to_si)) {
+    if (!in_range(x * to_si)) {
       std::ostringstream m;
-      m << what << " " << x << " (grid index " << k << ") is beyond the range of a double in SI";
+      m << what << " " << x << " (grid index " << k
+        << ") is out of range (|value| <= " << kMaxMagnitude << " in SI)";
       r.fail(lines[start + k], m.str());
     }
     if (x < 0.0) {
@@ -251,7 +259,7 @@ void check_grid(const Reader& r, const std::vector<double>& w, const std::vector
   }
 }
 
-// Every P and E entry finite in SI, and E(rho_i, T_j) non-decreasing in j at every density i.
+// Every P and E entry in range in SI, and E(rho_i, T_j) non-decreasing in j at every density i.
 void check_surfaces(const Reader& r, const std::vector<double>& w, const std::vector<long>& lines,
                     std::size_t nr, std::size_t nt) {
   const std::size_t t0 = 2 + nr, p0 = t0 + nt, e0 = p0 + nr * nt;
@@ -260,10 +268,11 @@ void check_surfaces(const Reader& r, const std::vector<double>& w, const std::ve
       const std::size_t k = j * nr + i;
       for (const auto& [start, scale, what, unit] :
            {std::tuple{p0, kGPa, "pressure", "GPa"}, std::tuple{e0, kMJkg, "energy", "MJ/kg"}})
-        if (!std::isfinite(w[start + k] * scale)) {
+        if (!in_range(w[start + k] * scale)) {
           std::ostringstream m;
           m << what << " " << w[start + k] << " " << unit << " at density index " << i
-            << ", temperature index " << j << " is beyond the range of a double in SI";
+            << ", temperature index " << j << " is out of range (|value| <= " << kMaxMagnitude
+            << " in SI)";
           r.fail(lines[start + k], m.str());
         }
       if (j > 0 && w[e0 + k] < w[e0 + k - nr]) {
@@ -341,10 +350,11 @@ SesameTable read_sesame(std::istream& in, const std::string& path, int material_
     if (h->table == 201) {
       r.read_words(h->words, *h, w, lines);
       if (w.size() >= 3 && w[2] > 0.0) rho0_201 = w[2] * kGcc;
-      if (!std::isfinite(rho0_201)) {
+      if (!in_range(rho0_201)) {
         r.set_context(*h);
         std::ostringstream m;
-        m << "reference density " << w[2] << " g/cm^3 is beyond the range of a double in SI";
+        m << "reference density " << w[2] << " g/cm^3 is out of range (|value| <= " << kMaxMagnitude
+          << " in SI)";
         r.fail(lines[2], m.str());
       }
       continue;
@@ -393,7 +403,7 @@ SesameTable read_sesame(std::istream& in, const std::string& path, int material_
   const double c2_ref = sesame_eval_unfloored(*data, data->rho_ref,
                                               probe.energy_from_temperature(data->rho_ref, T_ref))
                             .c2;
-  if (!(c2_ref > 0.0) || !std::isfinite(c2_ref)) {
+  if (!(c2_ref > 0.0) || !(c2_ref <= kSesameC2Max)) {
     std::ostringstream m;
     m << "material " << material_id << ", table 301: no positive sound speed at the reference "
       << "state (rho = " << data->rho_ref << " kg/m^3, T = " << T_ref << " K): c^2 = " << c2_ref

@@ -8,7 +8,8 @@
 //   dP/de|_rho = P_T / E_T,   dP/drho|_e = P_rho - P_T E_rho / E_T.
 // Clamping (documented choice): rho outside [rho_0, rho_n] is treated as the edge density (no rho
 // dependence, P_rho = E_rho = 0); e outside [E(rho, T_0), E(rho, T_n)] gives T = the edge
-// temperature, so P does not follow e there (dP/de = 0). c^2 is floored at data.c2_floor.
+// temperature, so P does not follow e there (dP/de = 0). c^2 is floored at data.c2_floor and
+// capped at kSesameC2Max (c_light^2).
 #include "materials/eos/sesame_table.hpp"
 
 #include <algorithm>
@@ -116,7 +117,9 @@ Point SesameTable::eval(double rho, double e) const {
   const SesameData& d = checked(*this);
   if (!(rho > 0.0)) return {0.0, d.c2_floor};
   const Point r = sesame_eval_unfloored(d, rho, e);
-  return {r.p, r.c2 > d.c2_floor ? r.c2 : d.c2_floor};
+  // Floor (NaN included) and ceiling (inf included): always a usable, finite sound speed.
+  const double c2 = r.c2 > d.c2_floor ? (r.c2 < kSesameC2Max ? r.c2 : kSesameC2Max) : d.c2_floor;
+  return {r.p, c2};
 }
 
 double SesameTable::temperature(double rho, double e) const {

@@ -12,6 +12,11 @@
 
 namespace crater::eos {
 
+// The ceiling of the table's c^2 (m^2/s^2): the speed of light squared. Far inside an odd but
+// accepted table (energies nearly equal across temperatures, densities near 0) the interpolant's
+// derivatives can overflow; no sound speed exceeds c_light, so eval never returns inf.
+inline constexpr double kSesameC2Max = 299792458.0 * 299792458.0;
+
 struct SesameData {
   int material_id = 0;
   std::vector<double> rho;  // kg/m^3, increasing
@@ -21,7 +26,8 @@ struct SesameData {
   // Reference (zero-pressure) density: table 201's rho0 when the file has one, else the
   // zero-pressure density on the 293 K isotherm, else the smallest positive table density.
   double rho_ref = 0.0;
-  // c^2 floor (m^2/s^2): 1e-4 times c^2 at (rho_ref, 293 K), which the reader requires > 0.
+  // c^2 floor (m^2/s^2): 1e-4 times c^2 at (rho_ref, 293 K), which the reader requires in
+  // (0, kSesameC2Max].
   double c2_floor = 1.0;
 };
 
