@@ -96,4 +96,24 @@ TEST(DeckLimits, ObjectEnergyBelowZeroTemperature) {
                   .empty());
 }
 
+TEST(DeckLimits, StrengthTablesNeedFiniteEntries) {
+  // TOML has nan and inf literals; every table entry must be finite (and moduli positive).
+  const std::string mat =
+      "[mesh]\nx = { lo = 0.0, hi = 1.0, cells = 2 }\n"
+      "y = { lo = 0.0, hi = 1.0, cells = 2 }\n[time]\nend = 1e-3\n"
+      "[materials.g]\neos = \"linear_mie_gruneisen\"\n"
+      "[materials.g.strength]\nmodel = \"pressure_dependent\"\n";
+  expect_one_error(errors_of(mat + "pressure = [0.0, nan]\nyield_table = [1e8, 2e8]\n"
+                                   "shear_pressure = [0.0]\nshear_table = [1e10]\n"),
+                   "materials.g.strength.pressure = [ 0.0, nan ]: entry 1 = nan out of range");
+  expect_one_error(errors_of(mat + "pressure = [0.0]\nyield_table = [1e8]\n"
+                                   "shear_pressure = [0.0]\nshear_table = [inf]\n"),
+                   "materials.g.strength.shear_table = [ inf ]: entry 0 = inf out of range, each "
+                   "entry allowed in (0, inf)");
+  expect_one_error(errors_of(mat + "pressure = [0.0]\nyield_table = [1e8]\n"
+                                   "shear_pressure = [0.0, 1e9]\nshear_table = [1e10, -1.0]\n"),
+                   "materials.g.strength.shear_table = [ 10000000000.0, -1.0 ]: entry 1 = -1 out "
+                   "of range");
+}
+
 }  // namespace

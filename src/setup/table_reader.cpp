@@ -60,7 +60,20 @@ std::string render(const toml::node& n) {
   }
   std::ostringstream os;
   n.visit([&](const auto& v) { os << v; });
-  return os.str();
+  // toml++ prints some arrays over several lines; messages are one line each: a newline and the
+  // indentation after it become one space.
+  std::string out;
+  bool indent = false;
+  for (const char c : os.str()) {
+    if (c == '\n') {
+      out += ' ';
+      indent = true;
+    } else if (!(indent && c == ' ')) {
+      out += c;
+      indent = false;
+    }
+  }
+  return out;
 }
 
 std::string type_name(const toml::node& n) {
