@@ -91,6 +91,15 @@ std::optional<AxisSpec> read_axis(TableReader& mesh, std::string_view key,
            fmt::format("{}.hi = {:g}: must exceed {}.lo = {:g}", a.path(), s.hi, a.path(), s.lo));
     return std::nullopt;
   }
+  // The mesh's ghost nodes mirror the outer cells (up to 3x the largest |coordinate|): those,
+  // and the axis length, must stay finite.
+  const double x_lo = s.lo - s.extend_lo, x_hi = s.hi + s.extend_hi;
+  if (!std::isfinite(3.0 * std::max(std::abs(x_lo), std::abs(x_hi)))) {
+    a.fail("hi", fmt::format("{}: the axis from lo - extend_lo = {:g} to hi + extend_hi = {:g} m "
+                             "is too long for double precision",
+                             a.path(), x_lo, x_hi));
+    return std::nullopt;
+  }
   if (a.has("cells") && a.has("cell_size")) {
     a.fail("cell_size", fmt::format("{}: give cells or cell_size, not both", a.path()));
     return std::nullopt;
@@ -128,7 +137,7 @@ std::optional<AxisSpec> read_axis(TableReader& mesh, std::string_view key,
 
 }  // namespace
 
-void read_mesh(TableReader r, Problem& p) {
+void read_mesh(TableReader r, Problem& p, std::size_t max_cells) {
   const auto global = r.optional_number("cell_size", Range::positive());
   const bool rz = p.mesh.geometry == Geometry::axisymmetric;
   const auto sx = read_axis(r, "x", global, rz);
@@ -136,7 +145,31 @@ void read_mesh(TableReader r, Problem& p) {
   r.finish();
   if (!sx || !sy) return;
   try {
-    p.mesh = Mesh(p.mesh.geometry, build_axis(*sx), build_axis(*sy));
+    const auto xn = build_axis(*sx), yn = build_axis(*sy);
+    const std::size_t nx = xn.size() - 1, ny = yn.size() - 1;
+    if (nx * ny > max_cells) {
+      r.diagnostics().error(r.input(), fmt::format("mesh: {} x {} = {} cells, more than the "
+                                                   "allowed {}",
+                                                   nx, ny, nx * ny, max_cells));
+      return;
+    }
+    p.mesh = Mesh(p.mesh.geometry, xn, yn);
+    // Coordinates of an unphysical size can make cell volumes overflow or underflow to 0.
+    const Mesh& m = p.mesh;
+    for (int j = 0; j < m.ny; ++j)
+      for (int i = 0; i < m.nx; ++i) {
+        const double vol = m.volume[m.cell(i, j)];
+        if (!(vol > 0.0) || !std::isfinite(vol)) {
+          r.diagnostics().error(r.input(), fmt::format("mesh: cell ({}, {}) has volume {:g} m^3 "
+                                                       "(coordinates too large or cells too "
+                                                       "small for double precision)",
+                                                       i, j, vol));
+          const Geometry g = p.mesh.geometry;
+          p.mesh = Mesh{};
+          p.mesh.geometry = g;
+          return;
+        }
+      }
   } catch (const std::exception& e) {
     r.diagnostics().error(r.input(), fmt::format("mesh: {}", e.what()));
   }
