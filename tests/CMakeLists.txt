@@ -15,3 +15,10 @@ add_dependencies(crater_tests crater)
 # themselves), and passive waiting so an oversubscribed barrier does not spin.
 gtest_discover_tests(crater_tests DISCOVERY_TIMEOUT 60
   PROPERTIES TIMEOUT 1500 ENVIRONMENT "OMP_NUM_THREADS=1;OMP_WAIT_POLICY=passive")
+
+# The study's Python tools (tools/study/): figures and table from a fake sweep directory,
+# run_study.sh --dry-run. Debian's python3 with numpy, matplotlib and h5py.
+if(EXISTS /usr/bin/python3)
+  add_test(NAME study_tools COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tools/study/test_figures.py)
+  set_tests_properties(study_tools PROPERTIES TIMEOUT 120 ENVIRONMENT "MPLBACKEND=Agg")
+endif()

@@ -162,8 +162,11 @@ class Sweep:
             if not run.ran:
                 warn(f"{self.name}/{run.name}: {run.status or 'no status'}"
                      f"{': ' + run.reason if run.reason else ''}; skipped")
-            elif not os.path.isdir(run.dir):
-                warn(f"{self.name}/{run.name}: no run directory; only results.csv is used")
+        lost = [r.name for r in self.usable() if not os.path.isdir(r.dir)]
+        if lost:
+            more = f" and {len(lost) - 3} more" if len(lost) > 3 else ""
+            warn(f"{self.name}: {len(lost)} finished run(s) without a run directory "
+                 f"({', '.join(lost[:3])}{more}): only their results.csv row is used")
 
     def usable(self):
         return [r for r in self.runs if r.ran]
@@ -276,7 +279,8 @@ def speed_plot(sweep, column, ylabel, title, path):
                 ax.plot(r.speed, 0.02, "x", color=colour, ms=8, mew=2, transform=bottom,
                         clip_on=False)
     if marked:
-        ax.plot([], [], "x", color="0.3", ms=8, mew=2, label="run failed (value at its stop)")
+        ax.plot([], [], "x", color="0.3", ms=8, mew=2,
+                label="run failed (its value at the stop;\non the axis when NaN)")
     ax.set_xlabel("impact velocity (m/s)")
     ax.set_ylabel(ylabel)
     ax.set_title(title, fontsize=10)

@@ -2,10 +2,11 @@
 # The sweeps of the founding study (docs/study_tools.md), each one `crater sweep` of
 # examples/steel_on_edm3.toml into its own directory under the output root:
 #
-#   fig7_ppd        (a) speed x steel {EPP, JC} x graphite {Yg1, Yg2}             (figures 6, 7)
-#   fig8_crater_pl  (b) speed x steel {JC, EPP} x P_l {140, 150, 200} MPa, Yg1, eps_g 10 %  (figure 8)
-#   fig9_crater_epsg (c) speed x eps_g {10, 50 %} x P_l {140, 150} MPa, JC + Yg1            (figure 9)
-#   fig10_damage    (d) 2685 m/s, eps_g {10, 50 %}, P_l 150 MPa, JC + Yg1, to 12 us        (figure 10)
+#   fig7_ppd         (a) speed x steel {EPP, JC} x graphite {Yg1, Yg2}            (figures 6, 7)
+#   fig8_crater_pl   (b) speed x steel {JC, EPP} x P_l {140, 150, 200} MPa, Yg1, eps_g 10 %
+#                        (figure 8)
+#   fig9_crater_epsg (c) speed x eps_g {10, 50 %} x P_l {140, 150} MPa, JC + Yg1   (figure 9)
+#   fig10_damage     (d) 2685 m/s, eps_g {10, 50 %}, P_l 150 MPa, JC + Yg1, to 12 us (figure 10)
 #
 # Resumable: rerun the same command and each sweep carries on where it stopped (crater sweep
 # refuses a directory whose definition differs, so the default root names the cell size and end).
@@ -21,7 +22,8 @@ Usage: tools/study/run_study.sh [options]
   --fig10-end T       time.end of sweep d, s (default 12e-6: figure 10 is 12 us after impact)
   --jobs N            runs at a time (default 2)
   --out DIR           output root (default out/study/h<H>_t<T>)
-  --crater PATH       the crater executable (default $CRATER, build/release/crater or build-h/crater)
+  --crater PATH       the crater executable (default $CRATER, else build/release/crater,
+                      else build-h/crater)
   --velocities LIST   comma-separated impact speeds, m/s (default 1100,...,4500: 11 speeds)
   --only LIST         sweeps to run, comma-separated from a,b,c,d (default a,b,c,d)
   --set KEY=VALUE     an extra override for every run (repeatable)
