@@ -296,10 +296,18 @@ def speed_plot(sweep, column, ylabel, title, path):
 
 
 def read_snapshot(path):
-    """{dataset: array} of one snapshot plus its time, in a dict."""
-    with h5py.File(path, "r") as f:
-        data = {k: f[k][...] for k in f}
-        data["time"] = float(f.attrs["time"])
+    """{dataset: array} of one snapshot plus its time, in a dict; None, with a warning, when
+    the file cannot be read or lacks the mesh (r_nodes, z_nodes, density) or its time."""
+    try:
+        with h5py.File(path, "r") as f:
+            data = {k: f[k][...] for k in f}
+            data["time"] = float(f.attrs["time"])
+        for key in ("r_nodes", "z_nodes", "density"):
+            if key not in data:
+                raise KeyError(f"no dataset '{key}'")
+    except (OSError, KeyError) as e:
+        warn(f"{path}: unreadable snapshot ({e}); skipped")
+        return None
     return data
 
 
@@ -370,8 +378,8 @@ def shapes_figure(sweep, velocities, path):
         run = runs[0]
         outline, field, boxes = read_outline(run), None, []
         snaps = run.snapshots()
-        if snaps:
-            snap = read_snapshot(snaps[-1])
+        snap = read_snapshot(snaps[-1]) if snaps else None
+        if snap is not None:
             vf, damage = class_fields(snap, run.classes(snap)[0])
             r, z = node_coords(snap)
             if box_of(vf > PRESENT, r, z) is not None:
@@ -441,8 +449,12 @@ def nearest_snapshot(run, time):
     """The snapshot closest in time to `time`, read whole; None if the run has none."""
     best = None
     for path in run.snapshots():
-        with h5py.File(path, "r") as f:
-            t = float(f.attrs["time"])
+        try:
+            with h5py.File(path, "r") as f:
+                t = float(f.attrs["time"])
+        except (OSError, KeyError) as e:
+            warn(f"{path}: unreadable snapshot ({e}); skipped")
+            continue
         if best is None or abs(t - time) < abs(best[0] - time):
             best = (t, path)
     return None if best is None else read_snapshot(best[1])

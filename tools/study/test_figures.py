@@ -130,6 +130,8 @@ def make_fake_study(root):
     path = write_sweep(root, "fig7_ppd", keys, ["mesh.cell_size=100e-6"], rows)
     write_run_dir(os.path.join(path, "runs", rows[0][0]), [0.0, 1e-6])
     write_run_dir(os.path.join(path, "runs", rows[1][0]), [0.0, 1e-6], resolved_deck=False)
+    with open(os.path.join(path, "runs", rows[1][0], "snapshots", "snapshot_00002.h5"), "wb") as f:
+        f.write(b"not an HDF5 file")  # the last snapshot unreadable: the outline alone is drawn
     write_run_dir(os.path.join(path, "runs", rows[2][0]), [0.0, 0.5e-6], damaged_below=-0.3e-3)
 
     # (b) fig8_crater_pl: speed x steel x P_l, completed, no run directories.
@@ -214,6 +216,9 @@ class FakeStudy(unittest.TestCase):
         self.assertIn("fig8_crater_pl: 8 finished run(s) without a run directory",
                       self.result.stderr)
 
+    def test_unreadable_snapshot_warns(self):
+        self.assertIn("snapshot_00002.h5: unreadable snapshot", self.result.stderr)
+
     def test_figure_10_uses_the_snapshot_at_12_us(self):
         self.assertNotIn("nearest snapshot", self.result.stderr)
         run = figures.Sweep(os.path.join(self.root, "fig10_damage")).runs[0]
@@ -233,7 +238,7 @@ class FakeStudy(unittest.TestCase):
     def test_materials_come_from_the_snapshot_without_a_resolved_deck(self):
         sweep = figures.Sweep(os.path.join(self.root, "fig7_ppd"))
         run = sweep.runs[1]  # no deck.resolved.toml: the swept material and the snapshot
-        snap = figures.read_snapshot(run.snapshots()[-1])
+        snap = figures.read_snapshot(run.snapshots()[0])
         self.assertEqual(run.classes(snap), (["steel_52100_jc"], ["edm3_yg1"]))
 
     def test_damage_weighted_by_volume_fraction(self):
