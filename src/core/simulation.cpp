@@ -87,18 +87,6 @@ void Simulation::check_state() const {
     }
   }
   if (!bad) return;
-  for (int j = 0; j < m.ny; ++j)
-    for (int i = 0; i < m.nx; ++i) {
-      const std::size_t c = m.cell(i, j);
-      double fsum = 0.0;
-      for (const MaterialState& ms : state_.mat) fsum += ms.vf[c];
-      if (!(std::abs(fsum - 1.0) < 1e-6))
-        throw PhysicsError(
-            fmt::format("volume fractions sum to {:.9g} (not 1) at cell ({}, {}) [x = {:.6g}, y = "
-                        "{:.6g}], step {}, t = {:.6g} s",
-                        fsum, i, j, m.x_cell(i), m.y_cell(j), state_.step, state_.time),
-            state_.step, state_.time, i, j, "");
-    }
   for (std::size_t k = 1; k < state_.mat.size(); ++k) {
     const MaterialState& ms = state_.mat[k];
     for (int j = 0; j < m.ny; ++j)
@@ -119,6 +107,18 @@ void Simulation::check_state() const {
             state_.step, state_.time, i, j, problem_.materials[k].name);
       }
   }
+  for (int j = 0; j < m.ny; ++j)
+    for (int i = 0; i < m.nx; ++i) {
+      const std::size_t c = m.cell(i, j);
+      double fsum = 0.0;
+      for (const MaterialState& ms : state_.mat) fsum += ms.vf[c];
+      if (!(std::abs(fsum - 1.0) < 1e-6))
+        throw PhysicsError(
+            fmt::format("volume fractions sum to {:.9g} (not 1) at cell ({}, {}) [x = {:.6g}, y = "
+                        "{:.6g}], step {}, t = {:.6g} s",
+                        fsum, i, j, m.x_cell(i), m.y_cell(j), state_.step, state_.time),
+            state_.step, state_.time, i, j, "");
+    }
   for (int j = 0; j <= m.ny; ++j)
     for (int i = 0; i <= m.nx; ++i) {
       const std::size_t n = m.node(i, j);
@@ -151,10 +151,16 @@ double Simulation::step(double t_stop) {
     dt = remaining;
   else if (dt > 0.5 * remaining)
     dt = 0.5 * remaining;
-  if (!(dt > 0.0) || !std::isfinite(dt))
-    throw PhysicsError(fmt::format("time step collapsed (dt = {:.3g}) at step {}, t = {:.6g} s, "
-                                   "limited by cell ({}, {})",
-                                   dt, state_.step, state_.time, lim.i, lim.j),
+  // The stability limit of the first step (after a start or a restart) sets the scale: a limit
+  // a million times smaller means the run has gone unphysical (a runaway velocity or sound
+  // speed), and stepping on would never reach t_end.
+  if (first_limit_ <= 0.0) first_limit_ = lim.dt;
+  if (!(dt > 0.0) || !std::isfinite(dt) || lim.dt < kCollapseFraction * first_limit_)
+    throw PhysicsError(fmt::format("time step collapsed (dt = {:.3g}, stability limit {:.3g} s, "
+                                   "{:.3g} at the first step) at step {}, t = {:.6g} s, limited "
+                                   "by cell ({}, {})",
+                                   dt, lim.dt, first_limit_, state_.step, state_.time, lim.i,
+                                   lim.j),
                        state_.step, state_.time, lim.i, lim.j, "");
   hydro_step(dt);
   dt_ = dt;

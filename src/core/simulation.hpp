@@ -62,6 +62,8 @@ class Simulation {
   State state_;
   Workspace ws_;
   double dt_ = 0.0;
+  double first_limit_ = 0.0;  // stability limit of the first step since start or restart
+  static constexpr double kCollapseFraction = 1e-6;
   double cell_updates_ = 0.0;
 };
 
