@@ -67,7 +67,10 @@ TEST(StudyRegression, PpdRegimesProjectileFailureAndCraterAt50um) {
   fs::create_directories(base);
   const std::vector<double> speeds = {1100, 1800, 2300, 2685, 3200, 3500};
   std::string list;
-  for (double s : speeds) list += (list.empty() ? "" : ",") + std::to_string(static_cast<int>(s));
+  for (double s : speeds) {
+    if (!list.empty()) list += ',';
+    list += std::to_string(static_cast<int>(s));
+  }
   const auto rows = sweep(base / "speed", "--param objects.projectile.speed=" + list);
   ASSERT_EQ(rows.size(), speeds.size());
   std::vector<double> ppd, diam;
