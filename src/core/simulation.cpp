@@ -152,7 +152,7 @@ double Simulation::step(double t_stop) {
   else if (dt > 0.5 * remaining)
     dt = 0.5 * remaining;
   // The stability limit of the first step (after a start or a restart) sets the scale: a limit
-  // a million times smaller means the run has gone unphysical (a runaway velocity or sound
+  // ten thousand times smaller means the run has gone unphysical (a runaway velocity or sound
   // speed), and stepping on would never reach t_end.
   if (first_limit_ <= 0.0) first_limit_ = lim.dt;
   if (!(dt > 0.0) || !std::isfinite(dt) || lim.dt < kCollapseFraction * first_limit_)

@@ -63,7 +63,7 @@ class Simulation {
   Workspace ws_;
   double dt_ = 0.0;
   double first_limit_ = 0.0;  // stability limit of the first step since start or restart
-  static constexpr double kCollapseFraction = 1e-6;
+  static constexpr double kCollapseFraction = 1e-4;
   double cell_updates_ = 0.0;
 };
 
