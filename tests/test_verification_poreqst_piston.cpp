@@ -28,25 +28,6 @@ double bisect(const std::function<double(double)>& g, double a, double b) {
   return 0.5 * (a + b);
 }
 
-// Outermost crossing of the node velocity through `level`.
-double front(const Simulation& sim, double level) {
-  const Mesh& m = sim.mesh();
-  const auto& u = sim.state().u;
-  double x = 0.0;
-  for (int i = 0; i < m.nx; ++i) {
-    const double a = u[m.node(i, 0)], b = u[m.node(i + 1, 0)];
-    if ((a - level) * (b - level) <= 0.0 && a != b)
-      x = m.x_node(i) + (level - a) / (b - a) * (m.x_node(i + 1) - m.x_node(i));
-  }
-  return x;
-}
-
-std::size_t cell_at(const Mesh& m, double x) {
-  int i = 0;
-  while (i + 1 < m.nx && m.x_node(i + 1) < x) ++i;
-  return m.cell(i, 0);
-}
-
 TEST(VerificationPoreqst, Edm3PistonTwoWaveStructure) {
   const Problem p = testing::load_verification_deck("edm3_piston.toml");
   const porosity::Poreqst& pm = *p.materials[1].porosity;
@@ -74,7 +55,7 @@ TEST(VerificationPoreqst, Edm3PistonTwoWaveStructure) {
   // mass rho0 U = rho1 (U - du), momentum sigma1 = rho0 U du.
   const double U1 = std::sqrt(sigma1 * rho1 / (rho0 * (rho1 - rho0)));
   const double du1 = sigma1 / (rho0 * U1);
-  const double u1 = -u0 + du1;       // particle velocity between the fronts (wall frame)
+  const double u1 = -u0 + du1;         // particle velocity between the fronts (wall frame)
   const double c_precursor = U1 - u0;  // wall-frame front speed
   // Compaction shock from (rho1, sigma1, u1) to rest at the wall on the compaction surface:
   // mass rho2 D = rho1 (D - u1), momentum sigma2 - sigma1 = rho1 (D - u1)(0 - u1), energy
@@ -92,11 +73,13 @@ TEST(VerificationPoreqst, Edm3PistonTwoWaveStructure) {
 
   const auto sim = testing::run_to_end(p);
   const double t = sim->time();
-  const double xe = front(*sim, 0.5 * (-u0 + u1)), xc = front(*sim, 0.5 * u1);
+  const double xe = testing::velocity_front(*sim, 0.5 * (-u0 + u1)),
+               xc = testing::velocity_front(*sim, 0.5 * u1);
   const Mesh& m = sim->mesh();
   const MaterialState& g = sim->state().mat[1];
   auto axial = [&](std::size_t c) { return g.p[c] - g.sxx[c]; };
-  const std::size_t c1 = cell_at(m, 0.5 * (xe + xc)), c2 = cell_at(m, 0.5 * xc);
+  const std::size_t c1 = testing::strip_cell_at(m, 0.5 * (xe + xc)),
+                    c2 = testing::strip_cell_at(m, 0.5 * xc);
   const double ce = xe / t, cc = xc / t;
   std::printf(
       "[verification] edm3_piston: precursor %.1f m/s vs %.1f (%+.2f %%), sigma %.4f vs %.4f GPa "

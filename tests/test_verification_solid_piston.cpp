@@ -10,27 +10,6 @@
 namespace crater {
 namespace {
 
-// Position of the last crossing of the node velocity through `level` (fronts run from the wall
-// at x = 0 into the bar, so the outermost crossing is the leading front of that level).
-double front(const Simulation& sim, double level) {
-  const Mesh& m = sim.mesh();
-  const auto& u = sim.state().u;
-  double x = 0.0;
-  for (int i = 0; i < m.nx; ++i) {
-    const double a = u[m.node(i, 0)], b = u[m.node(i + 1, 0)];
-    if ((a - level) * (b - level) <= 0.0 && a != b)
-      x = m.x_node(i) + (level - a) / (b - a) * (m.x_node(i + 1) - m.x_node(i));
-  }
-  return x;
-}
-
-// Cell at x (interior, first row).
-std::size_t cell_at(const Mesh& m, double x) {
-  int i = 0;
-  while (i + 1 < m.nx && m.x_node(i + 1) < x) ++i;
-  return m.cell(i, 0);
-}
-
 TEST(VerificationSolid, ElasticWaveSpeedInUniaxialStrain) {
   // 1 m/s onto the wall and a yield stress it never reaches: one elastic wave at
   // c_L = sqrt((K + 4G/3) / rho), K = rho0 c0^2 (the Mie-Grueneisen bulk modulus at rest).
@@ -40,7 +19,7 @@ TEST(VerificationSolid, ElasticWaveSpeedInUniaxialStrain) {
   const auto sim = testing::run_to_end(p);
   const double rho = 2790.0, K = rho * 5330.0 * 5330.0, G = 28.6e9;
   const double cl = std::sqrt((K + 4.0 * G / 3.0) / rho);
-  const double speed = front(*sim, -0.5) / sim->time() + 1.0;  // material frame
+  const double speed = testing::velocity_front(*sim, -0.5) / sim->time() + 1.0;  // material frame
   std::printf(
       "[verification] elastic wave: %.1f m/s vs sqrt((K + 4G/3)/rho) = %.1f m/s (%+.2f %%)\n",
       speed, cl, 100.0 * (speed / cl - 1.0));
@@ -54,11 +33,12 @@ TEST(VerificationSolid, ElasticPlasticPiston) {
   // Exact (ExactPack): HEL particle velocity jump 29.629 m/s, so u = -70.371 m/s between the
   // fronts and 0 behind the plastic wave; fronts taken at the mid levels of each jump.
   const double u_hel = -100.0 + 29.629;
-  const double xe = front(*sim, 0.5 * (-100.0 + u_hel)), xp = front(*sim, 0.5 * u_hel);
+  const double xe = testing::velocity_front(*sim, 0.5 * (-100.0 + u_hel)),
+               xp = testing::velocity_front(*sim, 0.5 * u_hel);
   const double ce = xe / t, cp = xp / t;
   const Mesh& m = sim->mesh();
   const MaterialState& al = sim->state().mat[1];
-  const std::size_t c = cell_at(m, 0.5 * (xe + xp));
+  const std::size_t c = testing::strip_cell_at(m, 0.5 * (xe + xp));
   const double sigma_x = -al.p[c] + al.sxx[c];
   std::printf(
       "[verification] ep_piston: elastic front %.1f m/s vs 6418 (%+.2f %%), plastic front %.1f "

@@ -178,4 +178,22 @@ double mean_density(const std::vector<RayPoint>& ray, double r0, double r1) {
   return n > 0 ? s / n : std::nan("");
 }
 
+double velocity_front(const Simulation& sim, double level) {
+  const Mesh& m = sim.mesh();
+  const auto& u = sim.state().u;
+  double x = 0.0;
+  for (int i = 0; i < m.nx; ++i) {
+    const double a = u[m.node(i, 0)], b = u[m.node(i + 1, 0)];
+    if ((a - level) * (b - level) <= 0.0 && a != b)
+      x = m.x_node(i) + (level - a) / (b - a) * (m.x_node(i + 1) - m.x_node(i));
+  }
+  return x;
+}
+
+std::size_t strip_cell_at(const Mesh& m, double x) {
+  int i = 0;
+  while (i + 1 < m.nx && m.x_node(i + 1) < x) ++i;
+  return m.cell(i, 0);
+}
+
 }  // namespace crater::testing

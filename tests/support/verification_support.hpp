@@ -33,6 +33,13 @@ double star_region_pressure(const Simulation& sim, const ExactRiemann& exact, do
 // linear between cell centres.
 double fraction_crossing(const Simulation& sim, std::size_t mat);
 
+// Outermost x where the node velocity u of row j = 0 crosses `level` (linear between nodes): the
+// leading front of that level for waves running from a wall at x = 0 into the strip.
+double velocity_front(const Simulation& sim, double level);
+
+// The cell of row j = 0 whose x extent holds x (the last cell for x beyond the mesh).
+std::size_t strip_cell_at(const Mesh& m, double x);
+
 // ---- 2D ----
 
 // Volume of material `mat` (sum vf V over the interior; RZ volumes are true 2 pi r volumes).
