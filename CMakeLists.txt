@@ -28,8 +28,10 @@ target_include_directories(crater_lib PUBLIC ${CMAKE_SOURCE_DIR}/src)
 target_include_directories(crater_lib SYSTEM PUBLIC ${HDF5_INCLUDE_DIRS})
 target_link_libraries(crater_lib PUBLIC tomlplusplus::tomlplusplus CLI11::CLI11 fmt::fmt
                       ${HDF5_C_LIBRARIES} OpenMP::OpenMP_CXX nlohmann_json::nlohmann_json)
+# The shipped material library (src/setup/material_library.cpp), also used by the fuzz build.
+set(CRATER_MATERIAL_LIBRARY_FILE "${CMAKE_SOURCE_DIR}/materials/library.toml")
 target_compile_definitions(crater_lib PUBLIC CRATER_VERSION="${PROJECT_VERSION}"
-  CRATER_MATERIAL_LIBRARY="${CMAKE_SOURCE_DIR}/materials/library.toml")
+  CRATER_MATERIAL_LIBRARY="${CRATER_MATERIAL_LIBRARY_FILE}")
 
 add_executable(crater src/app/main.cpp)
 target_link_libraries(crater PRIVATE crater_lib)

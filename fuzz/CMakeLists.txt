@@ -17,6 +17,8 @@ file(GLOB_RECURSE CRATER_FUZZ_CORE_SOURCES CONFIGURE_DEPENDS
      ${CMAKE_SOURCE_DIR}/src/materials/*.cpp ${CMAKE_SOURCE_DIR}/src/state/*.cpp)
 add_library(crater_fuzz_core STATIC ${CRATER_FUZZ_CORE_SOURCES})
 target_include_directories(crater_fuzz_core PUBLIC ${CMAKE_SOURCE_DIR}/src)
+target_compile_definitions(crater_fuzz_core PUBLIC
+  CRATER_MATERIAL_LIBRARY="${CRATER_MATERIAL_LIBRARY_FILE}")
 target_compile_options(crater_fuzz_core PUBLIC -fsanitize=fuzzer-no-link ${CRATER_FUZZ_SANITIZERS})
 target_link_libraries(crater_fuzz_core PUBLIC tomlplusplus::tomlplusplus fmt::fmt
                       OpenMP::OpenMP_CXX)
