@@ -12,6 +12,21 @@
 
 namespace crater {
 
+namespace {
+
+// Sum of a cell's volume fractions (void included), and whether it is 1 to within 1e-6 (a NaN
+// fraction fails).
+double fraction_sum(const State& s, std::size_t c) {
+  double sum = 0.0;
+  for (const MaterialState& ms : s.mat) sum += ms.vf[c];
+  return sum;
+}
+bool sums_to_one(double sum) {
+  return std::abs(sum - 1.0) < 1e-6;
+}
+
+}  // namespace
+
 Simulation::Simulation(const Problem& problem) : problem_(problem), state_(problem.initial) {
   if (problem_.materials.size() > 32)
     throw std::invalid_argument("crater supports at most 31 materials plus void");
@@ -75,9 +90,7 @@ void Simulation::check_state() const {
       bad = bad || !std::isfinite(state_.u[n]) || !std::isfinite(state_.v[n]);
       if (i == m.nx || j == m.ny) continue;
       const std::size_t c = m.cell(i, j);
-      double fsum = 0.0;
-      for (const MaterialState& ms : state_.mat) fsum += ms.vf[c];
-      bad = bad || !(std::abs(fsum - 1.0) < 1e-6);
+      bad = bad || !sums_to_one(fraction_sum(state_, c));
       for (std::size_t k = 1; k < state_.mat.size(); ++k) {
         const MaterialState& ms = state_.mat[k];
         if (ms.vf[c] > 0.0)
@@ -110,9 +123,8 @@ void Simulation::check_state() const {
   for (int j = 0; j < m.ny; ++j)
     for (int i = 0; i < m.nx; ++i) {
       const std::size_t c = m.cell(i, j);
-      double fsum = 0.0;
-      for (const MaterialState& ms : state_.mat) fsum += ms.vf[c];
-      if (!(std::abs(fsum - 1.0) < 1e-6))
+      const double fsum = fraction_sum(state_, c);
+      if (!sums_to_one(fsum))
         throw PhysicsError(
             fmt::format("volume fractions sum to {:.9g} (not 1) at cell ({}, {}) [x = {:.6g}, y = "
                         "{:.6g}], step {}, t = {:.6g} s",
@@ -156,12 +168,12 @@ double Simulation::step(double t_stop) {
   // speed), and stepping on would never reach t_end.
   if (first_limit_ <= 0.0) first_limit_ = lim.dt;
   if (!(dt > 0.0) || !std::isfinite(dt) || lim.dt < kCollapseFraction * first_limit_)
-    throw PhysicsError(fmt::format("time step collapsed (dt = {:.3g}, stability limit {:.3g} s, "
-                                   "{:.3g} at the first step) at step {}, t = {:.6g} s, limited "
-                                   "by cell ({}, {})",
-                                   dt, lim.dt, first_limit_, state_.step, state_.time, lim.i,
-                                   lim.j),
-                       state_.step, state_.time, lim.i, lim.j, "");
+    throw PhysicsError(
+        fmt::format("time step collapsed (dt = {:.3g}, stability limit {:.3g} s, "
+                    "{:.3g} at the first step) at step {}, t = {:.6g} s, limited "
+                    "by cell ({}, {})",
+                    dt, lim.dt, first_limit_, state_.step, state_.time, lim.i, lim.j),
+        state_.step, state_.time, lim.i, lim.j, "");
   hydro_step(dt);
   dt_ = dt;
   state_.time += dt;
