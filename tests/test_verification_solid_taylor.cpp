@@ -81,12 +81,11 @@ TaylorResult run_taylor(const std::vector<std::string>& overrides) {
   return r;
 }
 
-// KNOWN FAILURE (issue #3 stays open): the run now completes (3082 steps, mass and energy
-// conserved to 8e-11) with the length on the axis 21.28 mm, but a one-cell-thick film of copper
-// runs out along the frictionless wall (Eulerian wall jetting at the rod/wall/void corner), so
-// the outermost copper on the wall row is at 11.4 mm instead of 7.12 (+60 %); at 0.4 mm cells
-// it is 6.13 mm (-14 %). Disabled, not loosened; run with --gtest_also_run_disabled_tests.
-TEST(VerificationSolid, DISABLED_TaylorCopper) {
+// The face once ran out along the wall in a detached one-cell film (+60 %): with void in a cell,
+// the void took every expansion, so copper in hoop tension opened void instead of stretching.
+// Mixed cells now share an opening between the void and the material not under compression
+// (lagrange_step.cpp, share_volume); measured 7.072 mm (-0.7 %) at 0.25 mm, 7.026 mm at 0.4 mm.
+TEST(VerificationSolid, TaylorCopper) {
   const TaylorResult r = run_taylor({});
   ASSERT_GE(r.t_reached, 80.0e-6) << "the run stalled (dt < 1e-13 s) at t = " << r.t_reached;
   EXPECT_NEAR(r.face_radius / 7.12e-3, 1.0, 0.05);

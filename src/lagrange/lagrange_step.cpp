@@ -7,56 +7,11 @@
 #include "lagrange/cell_kinematics.hpp"
 #include "lagrange/deviatoric.hpp"
 #include "lagrange/eos_update.hpp"
+#include "lagrange/volume_share.hpp"
 
 namespace crater {
 
 namespace {
-
-constexpr std::size_t kMaxMaterials = 32;  // see Simulation's constructor
-constexpr double kModulusFloor = 1e-30;
-
-// How one cell shares a volume change dV between its materials (see the header).
-struct CellShare {
-  // Compressibility weights of non-void materials; only [0, nmat) is set (no zero fill: this
-  // runs three times per cell per step).
-  std::array<double, kMaxMaterials> phi;
-  bool has_void = false;
-  bool empty = true;  // all void
-};
-
-inline CellShare cell_share(const State& s, std::size_t c, std::size_t nmat) {
-  CellShare cs;
-  double sum = 0.0;
-  cs.phi[0] = 0.0;
-  for (std::size_t m = 1; m < nmat; ++m) {
-    const MaterialState& ms = s.mat[m];
-    const double f = ms.vf[c];
-    cs.phi[m] = 0.0;
-    if (f <= 0.0) continue;
-    const double w = f / std::max(ms.rho[c] * ms.c2[c], kModulusFloor);
-    cs.phi[m] = w;
-    sum += w;
-  }
-  cs.has_void = s.mat[0].vf[c] > 0.0;
-  if (sum <= 0.0) return cs;
-  cs.empty = false;
-  for (std::size_t m = 1; m < nmat; ++m) cs.phi[m] /= sum;
-  return cs;
-}
-
-// Volume change of each material (index 0 = void) for a cell volume change dV.
-inline void share_volume(const CellShare& cs, const State& s, std::size_t c, std::size_t nmat,
-                         double V, double dV, std::array<double, kMaxMaterials>& dvm) {
-  double dv0 = 0.0;
-  if (cs.empty) {
-    dv0 = dV;
-  } else if (cs.has_void) {
-    dv0 = dV >= 0.0 ? dV : std::max(dV, -s.mat[0].vf[c] * V * (1.0 - 1e-12));
-  }
-  dvm[0] = dv0;
-  const double rest = dV - dv0;
-  for (std::size_t m = 1; m < nmat; ++m) dvm[m] = cs.phi[m] * rest;
-}
 
 // Driving pressure of a cell: the volume-fraction average of its material pressures (DESIGN §3;
 // void counts zero).
@@ -152,7 +107,7 @@ void lagrange_predict(const std::vector<Material>& materials, const Mesh& m, con
       const VolumeChange dv = cell_volume_change(m, ws, i, j);
       const double dV = dv.total();
       auto p_n = [&](std::size_t k) { return s.mat[k].p[c]; };
-      share_volume(cs, s, c, nmat, V, dV, dvm);
+      share_volume(cs, s, c, nmat, V, dV, dvm, p_n);
       const double p_cell = driving_pressure(s, c, nmat, p_n);
       share_work(cs, s, c, nmat, V, p_cell * dV, ws.q_x[c] * dv.x + ws.q_y[c] * dv.y, dvm, p_n, dE);
       for (std::size_t k = 1; k < nmat; ++k) {
@@ -262,7 +217,7 @@ void lagrange_correct(const std::vector<Material>& materials, const Mesh& m, boo
       ws.vol_pre[c] = VL;
       const CellShare cs = cell_share(s, c, nmat);
       auto p_h = [&](std::size_t k) { return ws.mat[k].p_half[c]; };
-      share_volume(cs, s, c, nmat, V, dV, dvm);
+      share_volume(cs, s, c, nmat, V, dV, dvm, p_h);
       if (!cs.empty) {
         // The work the cell did on the nodes, with the same weights the forces had.
         const double wx = work_x[m.node(i + 1, j)] - work_x[m.node(i, j)];

@@ -8,8 +8,9 @@
 // 2 pi r dz and pi (r1^2 - r0^2): the "volume-consistent" RZ forces, exact for homologous flow.
 //
 // Mixed cells: the cell's volume change is shared between its materials in proportion to their
-// compressibility f_m / (rho_m c_m^2) (equal pressure increments); void, when present, takes the
-// change first (it closes before the materials compress). The pressure that drives the nodes is
+// compressibility f_m / (rho_m c_m^2) (equal pressure increments); with void present, by the rules
+// of lagrange/volume_share.hpp (void closes before the materials compress; materials relax toward
+// zero pressure first; an opening is shared by volume with material not under compression). The pressure that drives the nodes is
 // the volume-fraction average; the difference between the nodes' work p dV and the materials'
 // sum p_m dV_m is shared by mass, so the total energy is conserved exactly.
 #include <vector>

@@ -1,0 +1,104 @@
+#pragma once
+// How a mixed cell shares its Lagrangian volume change between its materials (DESIGN §3, the
+// mixed-cell closure): by compressibility f_m / (rho_m c_m^2) between materials (equal pressure
+// increments), and, with void present, by the rules of share_volume below. Used by the predictor
+// and the corrector of lagrange_step.cpp.
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstddef>
+
+#include "state/state.hpp"
+
+namespace crater {
+
+constexpr std::size_t kMaxMaterials = 32;  // see Simulation's constructor
+constexpr double kModulusFloor = 1e-30;
+
+// How one cell shares a volume change dV between its materials.
+struct CellShare {
+  // Compressibility weights of non-void materials; only [0, nmat) is set (no zero fill: this
+  // runs three times per cell per step).
+  std::array<double, kMaxMaterials> phi;
+  double weight_sum = 0.0;  // sum of the raw weights f_m / K_m
+  bool has_void = false;
+  bool empty = true;  // all void
+};
+
+inline CellShare cell_share(const State& s, std::size_t c, std::size_t nmat) {
+  CellShare cs;
+  double sum = 0.0;
+  cs.phi[0] = 0.0;
+  for (std::size_t m = 1; m < nmat; ++m) {
+    const MaterialState& ms = s.mat[m];
+    const double f = ms.vf[c];
+    cs.phi[m] = 0.0;
+    if (f <= 0.0) continue;
+    const double w = f / std::max(ms.rho[c] * ms.c2[c], kModulusFloor);
+    cs.phi[m] = w;
+    sum += w;
+  }
+  cs.has_void = s.mat[0].vf[c] > 0.0;
+  if (sum <= 0.0) return cs;
+  cs.empty = false;
+  cs.weight_sum = sum;
+  for (std::size_t m = 1; m < nmat; ++m) cs.phi[m] /= sum;
+  return cs;
+}
+
+// Volume change dvm[m] of each material (index 0 = void) for a cell volume change dV, given the
+// materials' pressures p_of(m). Without void: by compressibility. With void:
+//  1. a material whose pressure works with the change (compressed as the cell opens, in tension
+//     as it closes) takes it first, up to the change that brings it to zero pressure (linearised:
+//     V_m |p_m| / K_m); so it does the p dV work its nodes receive. (Left to the void, that work
+//     came out of its internal energy at constant density: a sliver in tension next to closing
+//     void cooled into ever more tension until it failed.)
+//  2. what is left of an opening is shared by volume between the void and the materials not
+//     under compression: material in tension stretches with the cell and keeps resisting. (Left
+//     to the void, any trace of void let a solid in tension open a gap at no cost: the Taylor
+//     bar's lip tore off and ran out along the wall.)
+//  3. what is left of a closing closes the void, no further than its volume; the rest is shared
+//     by compressibility.
+template <class P>
+inline void share_volume(const CellShare& cs, const State& s, std::size_t c, std::size_t nmat,
+                         double V, double dV, std::array<double, kMaxMaterials>& dvm, P p_of) {
+  dvm[0] = 0.0;
+  for (std::size_t m = 1; m < nmat; ++m) dvm[m] = 0.0;
+  if (cs.empty) {
+    dvm[0] = dV;
+    return;
+  }
+  double rest = dV;
+  if (cs.has_void) {
+    double want = 0.0;
+    for (std::size_t m = 1; m < nmat; ++m) {
+      if (cs.phi[m] <= 0.0) continue;
+      const double pm = p_of(m);
+      if (pm * dV > 0.0) {
+        dvm[m] = V * cs.phi[m] * cs.weight_sum * std::abs(pm);  // |relaxing volume change|
+        want += dvm[m];
+      }
+    }
+    const double take = std::min(std::abs(dV), want);
+    const double sign = dV >= 0.0 ? 1.0 : -1.0;
+    for (std::size_t m = 1; m < nmat; ++m)
+      if (dvm[m] != 0.0) dvm[m] = sign * take * dvm[m] / want;
+    rest = dV - sign * take;
+    if (rest > 0.0) {
+      // Opening further: the void and the materials not under compression stretch together, in
+      // proportion to their volumes (material in tension keeps resisting; it does not cavitate).
+      double fsum = s.mat[0].vf[c];
+      for (std::size_t m = 1; m < nmat; ++m)
+        if (cs.phi[m] > 0.0 && p_of(m) <= 0.0) fsum += s.mat[m].vf[c];
+      dvm[0] = rest * s.mat[0].vf[c] / fsum;
+      for (std::size_t m = 1; m < nmat; ++m)
+        if (cs.phi[m] > 0.0 && p_of(m) <= 0.0) dvm[m] += rest * s.mat[m].vf[c] / fsum;
+      return;
+    }
+    dvm[0] = std::max(rest, -s.mat[0].vf[c] * V * (1.0 - 1e-12));
+    rest -= dvm[0];
+  }
+  for (std::size_t m = 1; m < nmat; ++m) dvm[m] += cs.phi[m] * rest;
+}
+
+}  // namespace crater

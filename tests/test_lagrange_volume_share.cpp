@@ -1,0 +1,92 @@
+// The mixed-cell volume share (src/lagrange/volume_share.hpp) on one cell, against hand-derived
+// volumes. Units are arbitrary: V = 1, rho = 1 and c^2 = K, so a material's modulus is K.
+#include <gtest/gtest.h>
+
+#include <array>
+#include <vector>
+
+#include "lagrange/volume_share.hpp"
+
+namespace crater {
+namespace {
+
+struct Cell {
+  State s;
+  std::vector<double> p;  // material pressures, index 0 = void (unused)
+
+  // vf[0] is the void fraction; K[m] and p[m] for the materials m >= 1.
+  Cell(const std::vector<double>& vf, const std::vector<double>& K, const std::vector<double>& pm)
+      : p(pm) {
+    s.resize(vf.size(), 1, 4);
+    for (std::size_t m = 0; m < vf.size(); ++m) {
+      s.mat[m].vf[0] = vf[m];
+      s.mat[m].rho[0] = m == 0 ? 0.0 : 1.0;
+      s.mat[m].c2[0] = K[m];
+    }
+  }
+
+  std::array<double, kMaxMaterials> share(double dV) const {
+    std::array<double, kMaxMaterials> dvm{};
+    const CellShare cs = cell_share(s, 0, s.mat.size());
+    share_volume(cs, s, 0, s.mat.size(), 1.0, dV, dvm, [&](std::size_t m) { return p[m]; });
+    return dvm;
+  }
+};
+
+constexpr double kTol = 1e-14;
+
+TEST(VolumeShare, WithoutVoidByCompressibility) {
+  // Weights f/K = 0.5/100 and 0.5/300: shares 3/4 and 1/4, whatever the pressures.
+  const Cell cell({0.0, 0.5, 0.5}, {0.0, 100.0, 300.0}, {0.0, 1.0, -1.0});
+  const auto dv = cell.share(-0.01);
+  EXPECT_NEAR(dv[0], 0.0, kTol);
+  EXPECT_NEAR(dv[1], -0.0075, kTol);
+  EXPECT_NEAR(dv[2], -0.0025, kTol);
+}
+
+TEST(VolumeShare, ClosingVoidClosesBeforeCompressedMaterial) {
+  const Cell cell({0.1, 0.9}, {0.0, 100.0}, {0.0, 1.0});
+  auto dv = cell.share(-0.05);  // within the void's 0.1: all of it to the void
+  EXPECT_NEAR(dv[0], -0.05, kTol);
+  EXPECT_NEAR(dv[1], 0.0, kTol);
+  dv = cell.share(-0.15);  // the void closes (to 1e-12 of itself), the material takes the rest
+  EXPECT_NEAR(dv[0], -0.1, 1e-12);
+  EXPECT_NEAR(dv[1], -0.05, 1e-12);
+  EXPECT_NEAR(dv[0] + dv[1], -0.15, kTol);
+}
+
+TEST(VolumeShare, ClosingCellFirstRelievesMaterialInTension) {
+  // p = -2, K = 100, V_m = 0.5: the material reaches zero pressure after contracting by 0.01.
+  const Cell cell({0.5, 0.5}, {0.0, 100.0}, {0.0, -2.0});
+  auto dv = cell.share(-0.004);
+  EXPECT_NEAR(dv[1], -0.004, kTol);
+  EXPECT_NEAR(dv[0], 0.0, kTol);
+  dv = cell.share(-0.03);  // beyond 0.01, the void closes
+  EXPECT_NEAR(dv[1], -0.01, kTol);
+  EXPECT_NEAR(dv[0], -0.02, kTol);
+}
+
+TEST(VolumeShare, OpeningCellRelievesCompressionThenStretchesTensionWithVoid) {
+  // Material 1 compressed (p = 1, K = 100, V_m = 0.4: relieved by 0.004); material 2 in tension.
+  // The remaining 0.02 is shared by volume between the void (0.2) and material 2 (0.4).
+  const Cell cell({0.2, 0.4, 0.4}, {0.0, 100.0, 100.0}, {0.0, 1.0, -1.0});
+  const auto dv = cell.share(0.024);
+  EXPECT_NEAR(dv[1], 0.004, kTol);
+  EXPECT_NEAR(dv[0], 0.02 / 3.0, kTol);
+  EXPECT_NEAR(dv[2], 0.04 / 3.0, kTol);
+  // A small opening only relieves the compressed material.
+  const auto small = cell.share(0.003);
+  EXPECT_NEAR(small[1], 0.003, kTol);
+  EXPECT_NEAR(small[0], 0.0, kTol);
+  EXPECT_NEAR(small[2], 0.0, kTol);
+}
+
+TEST(VolumeShare, AllVoidCellGivesEverythingToVoid) {
+  const Cell cell({1.0, 0.0}, {0.0, 100.0}, {0.0, 0.0});
+  const auto dv = cell.share(0.3);
+  EXPECT_DOUBLE_EQ(dv[0], 0.3);
+  EXPECT_DOUBLE_EQ(dv[1], 0.0);
+}
+
+}  // namespace
+}  // namespace crater
