@@ -48,6 +48,29 @@ TEST(DiagnosticsProjectile, HalfDamagedSphereHasHalfItsMassDamaged) {
   EXPECT_NEAR(c.damaged_mass_fraction, 0.5, 1e-12);
 }
 
+TEST(DiagnosticsProjectile, DamagedTraceBelowThePresenceThresholdIsNotFailure) {
+  auto s = sphere_scene();
+  const Mesh& m = s.mesh;
+  // Damage one edge cell holding a sliver of steel (fraction < 0.2 < the 0.5 threshold).
+  int ie = -1, je = -1;
+  for (int j = 0; j < m.ny && ie < 0; ++j)
+    for (int i = 0; i < m.nx; ++i)
+      if (s.vf(kSteel, i, j) > 0.0 && s.vf(kSteel, i, j) < 0.2) {
+        ie = i, je = j;
+        break;
+      }
+  ASSERT_GE(ie, 0);
+  s.damage(kSteel, ie, je) = 1.0;
+  auto c = diagnostics::projectile_condition(m, s.state, s.controls);
+  EXPECT_FALSE(c.failed);
+  // Its mass still counts in the damaged mass fraction.
+  const double sliver = s.vf(kSteel, ie, je) * 7830.0 * m.volume[m.cell(ie, je)];
+  EXPECT_NEAR(c.damaged_mass_fraction, sliver / c.mass, 1e-12);
+  s.controls.fraction_threshold = s.vf(kSteel, ie, je) * 0.99;  // now the sliver is "present"
+  c = diagnostics::projectile_condition(m, s.state, s.controls);
+  EXPECT_TRUE(c.failed);
+}
+
 TEST(DiagnosticsProjectile, PeaksCountOnlyWhereTheProjectileIsPresent) {
   auto s = sphere_scene();
   const Mesh& m = s.mesh;

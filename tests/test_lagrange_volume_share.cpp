@@ -25,10 +25,11 @@ struct Cell {
     }
   }
 
-  std::array<double, kMaxMaterials> share(double dV) const {
+  std::array<double, kMaxMaterials> share(double dV, double stretch = 0.0) const {
     std::array<double, kMaxMaterials> dvm{};
     const CellShare cs = cell_share(s, 0, s.mat.size());
-    share_volume(cs, s, 0, s.mat.size(), 1.0, dV, dvm, [&](std::size_t m) { return p[m]; });
+    share_volume(cs, s, 0, s.mat.size(), 1.0, dV, stretch, dvm,
+                 [&](std::size_t m) { return p[m]; });
     return dvm;
   }
 };
@@ -66,16 +67,22 @@ TEST(VolumeShare, ClosingCellFirstRelievesMaterialInTension) {
   EXPECT_NEAR(dv[0], -0.02, kTol);
 }
 
-TEST(VolumeShare, OpeningCellRelievesCompressionThenStretchesTensionWithVoid) {
-  // Material 1 compressed (p = 1, K = 100, V_m = 0.4: relieved by 0.004); material 2 in tension.
-  // The remaining 0.02 is shared by volume between the void (0.2) and material 2 (0.4).
+TEST(VolumeShare, OpeningCellRelievesCompressionThenStretchesTensionAlongTheInterface) {
+  // Material 1 compressed (p = 1, K = 100, V_m = 0.4: relieved by 0.004); material 2 in tension
+  // (V_m = 0.4). Of the remaining 0.02, material 2 takes V_m x stretch; the void the rest.
   const Cell cell({0.2, 0.4, 0.4}, {0.0, 100.0, 100.0}, {0.0, 1.0, -1.0});
-  const auto dv = cell.share(0.024);
+  auto dv = cell.share(0.024, 0.01);
   EXPECT_NEAR(dv[1], 0.004, kTol);
-  EXPECT_NEAR(dv[0], 0.02 / 3.0, kTol);
-  EXPECT_NEAR(dv[2], 0.04 / 3.0, kTol);
+  EXPECT_NEAR(dv[2], 0.004, kTol);
+  EXPECT_NEAR(dv[0], 0.016, kTol);
+  dv = cell.share(0.024, 0.1);  // a stretch beyond the rest: material 2 takes all of it
+  EXPECT_NEAR(dv[2], 0.02, kTol);
+  EXPECT_NEAR(dv[0], 0.0, kTol);
+  dv = cell.share(0.024, 0.0);  // no stretch along the interface (XY): the void opens
+  EXPECT_NEAR(dv[2], 0.0, kTol);
+  EXPECT_NEAR(dv[0], 0.02, kTol);
   // A small opening only relieves the compressed material.
-  const auto small = cell.share(0.003);
+  const auto small = cell.share(0.003, 0.01);
   EXPECT_NEAR(small[1], 0.003, kTol);
   EXPECT_NEAR(small[0], 0.0, kTol);
   EXPECT_NEAR(small[2], 0.0, kTol);

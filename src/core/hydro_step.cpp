@@ -32,7 +32,7 @@ void Simulation::hydro_step(double dt) {
   const bool area_weighted = m.axisymmetric() && problem_.numerics.rz_area_weighted;
   compute_node_mass(m, s, area_weighted, ws_);
   compute_face_fluxes(m, 0.5 * dt, s.u, s.v, s.u, s.v, ws_);
-  lagrange_predict(mats, m, s, ws_);
+  lagrange_predict(mats, m, s, 0.5 * dt, ws_);
   fill_cell_ghosts(m, bc, ws_.p_force);
   fill_cell_ghosts(m, bc, ws_.q_x);
   fill_cell_ghosts(m, bc, ws_.q_y);

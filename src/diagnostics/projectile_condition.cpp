@@ -64,6 +64,9 @@ ProjectileCondition projectile_condition(const Mesh& m, const State& s,
   for (int j = 0; j < m.ny; ++j)
     for (int i = 0; i < m.nx; ++i) {
       const std::size_t c = m.cell(i, j);
+      // Failure counts where the projectile is present, as its other peaks do: traces of steel
+      // left in the crater's wake (fractions ~1e-6) are not the projectile.
+      const bool here = present(projectile_fraction(s, d, c), d);
       for (int k : d.projectile_materials) {
         const MaterialState& ms = s.mat[static_cast<std::size_t>(k)];
         if (!(ms.vf[c] > 0.0)) continue;
@@ -71,7 +74,7 @@ ProjectileCondition projectile_condition(const Mesh& m, const State& s,
         p.mass += mk;
         if (material_failed(ms, c)) {
           damaged += mk;
-          p.failed = true;
+          if (here) p.failed = true;
         }
       }
     }

@@ -13,6 +13,18 @@ namespace crater {
 
 namespace {
 
+// Hoop part of the relative volume change of cell (i, j) over dt with the mean of velocity sets a
+// and b, where positive (RZ: u dt / r at the cell centre; 0 in XY). See volume_share.hpp, rule 2.
+inline double hoop_stretch(const Mesh& m, const std::vector<double>& ua,
+                           const std::vector<double>& ub, int i, int j, double dt) {
+  if (!m.axisymmetric()) return 0.0;
+  double u = 0.0;
+  for (const std::size_t n :
+       {m.node(i, j), m.node(i + 1, j), m.node(i, j + 1), m.node(i + 1, j + 1)})
+    u += 0.125 * (ua[n] + ub[n]);
+  return std::max(0.0, u * dt / m.x_cell(i));
+}
+
 // Driving pressure of a cell: the volume-fraction average of its material pressures (DESIGN §3;
 // void counts zero).
 template <class P>
@@ -94,7 +106,7 @@ void compute_face_fluxes(const Mesh& m, double dt, const std::vector<double>& ua
 }
 
 void lagrange_predict(const std::vector<Material>& materials, const Mesh& m, const State& s,
-                      Workspace& ws) {
+                      double dt_half, Workspace& ws) {
   const std::size_t nmat = materials.size();
 #pragma omp parallel for schedule(static)
   for (int j = 0; j < m.ny; ++j) {
@@ -107,7 +119,7 @@ void lagrange_predict(const std::vector<Material>& materials, const Mesh& m, con
       const VolumeChange dv = cell_volume_change(m, ws, i, j);
       const double dV = dv.total();
       auto p_n = [&](std::size_t k) { return s.mat[k].p[c]; };
-      share_volume(cs, s, c, nmat, V, dV, dvm, p_n);
+      share_volume(cs, s, c, nmat, V, dV, hoop_stretch(m, s.u, s.u, i, j, dt_half), dvm, p_n);
       const double p_cell = driving_pressure(s, c, nmat, p_n);
       share_work(cs, s, c, nmat, V, p_cell * dV, ws.q_x[c] * dv.x + ws.q_y[c] * dv.y, dvm, p_n, dE);
       for (std::size_t k = 1; k < nmat; ++k) {
@@ -217,7 +229,7 @@ void lagrange_correct(const std::vector<Material>& materials, const Mesh& m, boo
       ws.vol_pre[c] = VL;
       const CellShare cs = cell_share(s, c, nmat);
       auto p_h = [&](std::size_t k) { return ws.mat[k].p_half[c]; };
-      share_volume(cs, s, c, nmat, V, dV, dvm, p_h);
+      share_volume(cs, s, c, nmat, V, dV, hoop_stretch(m, s.u, ws.u1, i, j, dt), dvm, p_h);
       if (!cs.empty) {
         // The work the cell did on the nodes, with the same weights the forces had.
         const double wx = work_x[m.node(i + 1, j)] - work_x[m.node(i, j)];

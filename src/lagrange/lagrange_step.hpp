@@ -10,9 +10,10 @@
 // Mixed cells: the cell's volume change is shared between its materials in proportion to their
 // compressibility f_m / (rho_m c_m^2) (equal pressure increments); with void present, by the rules
 // of lagrange/volume_share.hpp (void closes before the materials compress; materials relax toward
-// zero pressure first; an opening is shared by volume with material not under compression). The pressure that drives the nodes is
-// the volume-fraction average; the difference between the nodes' work p dV and the materials'
-// sum p_m dV_m is shared by mass, so the total energy is conserved exactly.
+// zero pressure first; an opening is shared by volume with material not under compression). The
+// pressure that drives the nodes is the volume-fraction average; the difference between the nodes'
+// work p dV and the materials' sum p_m dV_m is shared by mass, so the total energy is conserved
+// exactly.
 #include <vector>
 
 #include "core/workspace.hpp"
@@ -30,7 +31,7 @@ void compute_face_fluxes(const Mesh& mesh, double dt, const std::vector<double>&
 // Predictor: half-step density, energy and pressure of every material (ws.mat[m].*_half), and the
 // half-step driving pressure ws.p_force. Needs the face fluxes of u^n over dt/2.
 void lagrange_predict(const std::vector<Material>& materials, const Mesh& mesh, const State& s,
-                      Workspace& ws);
+                      double dt_half, Workspace& ws);
 // Nodal acceleration with ws.p_force + q: writes ws.u1, ws.v1 (boundary conditions applied).
 void accelerate(const Mesh& mesh, const Boundaries& bc, const State& s, double dt,
                 bool area_weighted, Workspace& ws);

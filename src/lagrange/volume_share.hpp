@@ -53,15 +53,19 @@ inline CellShare cell_share(const State& s, std::size_t c, std::size_t nmat) {
 //     V_m |p_m| / K_m); so it does the p dV work its nodes receive. (Left to the void, that work
 //     came out of its internal energy at constant density: a sliver in tension next to closing
 //     void cooled into ever more tension until it failed.)
-//  2. what is left of an opening is shared by volume between the void and the materials not
-//     under compression: material in tension stretches with the cell and keeps resisting. (Left
-//     to the void, any trace of void let a solid in tension open a gap at no cost: the Taylor
-//     bar's lip tore off and ran out along the wall.)
+//  2. of what is left of an opening, each material in tension (p < 0) takes its volume times
+//     `stretch`, the cell's relative volume change along the interface (in RZ the hoop part
+//     u dt / r, which no interface orientation can give to the void; 0 in XY), so a stretched
+//     ring keeps resisting; the void takes the rest. (Left to the void, any trace of void let a
+//     ring of solid in hoop tension open a gap at no cost: the Taylor bar's lip tore off and ran
+//     out along the wall. Sharing the whole opening by volume instead stretched slivers in
+//     mostly void cells into failure and stalled the study deck.)
 //  3. what is left of a closing closes the void, no further than its volume; the rest is shared
 //     by compressibility.
 template <class P>
 inline void share_volume(const CellShare& cs, const State& s, std::size_t c, std::size_t nmat,
-                         double V, double dV, std::array<double, kMaxMaterials>& dvm, P p_of) {
+                         double V, double dV, double stretch,
+                         std::array<double, kMaxMaterials>& dvm, P p_of) {
   dvm[0] = 0.0;
   for (std::size_t m = 1; m < nmat; ++m) dvm[m] = 0.0;
   if (cs.empty) {
@@ -85,14 +89,16 @@ inline void share_volume(const CellShare& cs, const State& s, std::size_t c, std
       if (dvm[m] != 0.0) dvm[m] = sign * take * dvm[m] / want;
     rest = dV - sign * take;
     if (rest > 0.0) {
-      // Opening further: the void and the materials not under compression stretch together, in
-      // proportion to their volumes (material in tension keeps resisting; it does not cavitate).
-      double fsum = s.mat[0].vf[c];
+      // Opening further: materials in tension stretch by their share of the cell's tangential
+      // (hoop) stretching, at most the rest; the void takes what is left.
+      double stretch_want = 0.0;
       for (std::size_t m = 1; m < nmat; ++m)
-        if (cs.phi[m] > 0.0 && p_of(m) <= 0.0) fsum += s.mat[m].vf[c];
-      dvm[0] = rest * s.mat[0].vf[c] / fsum;
-      for (std::size_t m = 1; m < nmat; ++m)
-        if (cs.phi[m] > 0.0 && p_of(m) <= 0.0) dvm[m] += rest * s.mat[m].vf[c] / fsum;
+        if (cs.phi[m] > 0.0 && p_of(m) < 0.0) stretch_want += s.mat[m].vf[c] * V * stretch;
+      const double scale = stretch_want > rest ? rest / stretch_want : 1.0;
+      if (stretch_want > 0.0)
+        for (std::size_t m = 1; m < nmat; ++m)
+          if (cs.phi[m] > 0.0 && p_of(m) < 0.0) dvm[m] += scale * s.mat[m].vf[c] * V * stretch;
+      dvm[0] = rest - scale * stretch_want;
       return;
     }
     dvm[0] = std::max(rest, -s.mat[0].vf[c] * V * (1.0 - 1e-12));
