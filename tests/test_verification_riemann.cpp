@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstdio>
 #include <string>
+#include <vector>
 
 #include "support/verification_support.hpp"
 
@@ -75,9 +76,52 @@ TEST(VerificationRiemann, TwoGammaStarPressureAndContact) {
   EXPECT_NEAR(x_contact, x_exact, h);
 }
 
+// Water-air run with deck overrides: the star-pressure error (fraction) and the lowest pressure of
+// either material over the whole run.
+struct WaterAirResult {
+  double star_error, min_p;
+};
+WaterAirResult run_water_air(const std::vector<std::string>& overrides) {
+  const Problem pb = testing::load_verification_deck("water_air.toml", overrides);
+  const ExactRiemann exact({1000.0, 0.0, 1e9, 4.4, 6e8}, {50.0, 0.0, 1e5, 1.4, 0.0});
+  Simulation sim(pb);
+  double min_p = 1e300;
+  while (sim.time() < pb.time.t_end) {
+    sim.step(pb.time.t_end);
+    for (int i = 0; i < sim.mesh().nx; ++i)
+      for (std::size_t k = 1; k < pb.materials.size(); ++k) {
+        const auto& ms = sim.state().mat[k];
+        const std::size_t c = sim.mesh().cell(i, 0);
+        if (ms.vf[c] > 0.0) min_p = std::min(min_p, ms.p[c]);
+      }
+  }
+  const double p_star = testing::star_region_pressure(sim, exact, 0.7, pb.time.t_end, 3, 3);
+  return {p_star / exact.p_star() - 1.0, min_p};
+}
+
+// numerics.q_expansion (linear viscosity in expanding cells, limited): the water's release
+// against the light air rings on the grid (the interface node overshoots u*, the water next to it
+// goes into tension); the expansion viscosity must damp that ringing. Measured (500 cells):
+// off: star p -5.0 %, min p -77.5 MPa; 0.5: -3.7 %, -3.9 MPa. Asserted: the minimum pressure at
+// least 5 times closer to 0 and the star-pressure error smaller (the issue's 3 % and p >= 0 are
+// the disabled test's, not yet met).
+TEST(VerificationRiemann, WaterAirExpansionViscosityDampsTheRelease) {
+  const WaterAirResult off = run_water_air({});
+  const WaterAirResult on = run_water_air({"numerics.q_expansion=0.5"});
+  std::printf(
+      "[verification] water_air q_expansion 0: star p %+.3f %%, min p %.4e Pa; 0.5: star p "
+      "%+.3f %%, min p %.4e Pa\n",
+      100.0 * off.star_error, off.min_p, 100.0 * on.star_error, on.min_p);
+  ASSERT_LT(off.min_p, 0.0);  // the ringing this option exists for is there without it
+  EXPECT_GT(on.min_p, 0.2 * off.min_p);
+  EXPECT_LT(std::abs(on.star_error), std::abs(off.star_error));
+}
+
 // KNOWN FAILURE (issue #2 stays open): the interface node overshoots u* by ~20 % in the first
 // ~15 steps, the water next to it goes to -77 MPa and the rarefaction carries the error: star
-// p -5 % (limit 3 %). Disabled, not loosened; run with --gtest_also_run_disabled_tests.
+// p -5 % (limit 3 %). The grid's ringing on the release (a 1D pure-Lagrangian model does the
+// same); numerics.q_expansion = 0.5 reduces it to -3.7 %, -3.9 MPa, still failing
+// (docs/verification.md). Disabled, not loosened; run with --gtest_also_run_disabled_tests.
 TEST(VerificationRiemann, DISABLED_WaterAirStarPressureAndPositivity) {
   const Problem pb = testing::load_verification_deck("water_air.toml");
   const std::size_t water = material_index(pb, "water"), air = material_index(pb, "air");

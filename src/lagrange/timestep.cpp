@@ -21,7 +21,9 @@ TimestepLimit stable_timestep(const Mesh& m, const State& s, const Workspace& ws
         const std::size_t c = m.cell(i, j);
         const double rho = s.density[c];
         if (rho <= 0.0) continue;
-        const double c2 = s.soundspeed[c] * s.soundspeed[c] + 2.0 * (ws.q_x[c] + ws.q_y[c]) / rho;
+        // |q|: the expansion viscosity is a tension, and its diffusive limit counts the same.
+        const double c2 = s.soundspeed[c] * s.soundspeed[c] +
+                          2.0 * (std::abs(ws.q_x[c]) + std::abs(ws.q_y[c])) / rho;
         const double ce = std::sqrt(c2);
         double umax = 0.0, vmax = 0.0;
         for (const std::size_t n :

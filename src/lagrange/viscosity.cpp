@@ -20,7 +20,7 @@ double limiter(double g_left, double g, double g_right) {
 void compute_viscosity(const Mesh& m, const State& s, const Numerics& num, Workspace& ws) {
   const auto& u = s.u;
   const auto& v = s.v;
-  const double cq = num.q_quadratic, cl = num.q_linear;
+  const double cq = num.q_quadratic, cl = num.q_linear, ce = num.q_expansion;
   auto du = [&](int i, int j) { return velocity_jump_x(m, u, i, j); };
   auto dv = [&](int i, int j) { return velocity_jump_y(m, v, i, j); };
 #pragma omp parallel for schedule(static)
@@ -32,30 +32,28 @@ void compute_viscosity(const Mesh& m, const State& s, const Numerics& num, Works
       const double rho = s.density[c];
       if (rho <= 0.0) continue;
       const double cs = s.soundspeed[c];
+      // Per unit rho (1 - psi): compression c_q du^2 + c_l c |du|; expansion -c_e c du (tension).
+      auto viscous_pressure = [&](double jump) {
+        return jump < 0.0 ? cq * jump * jump - cl * cs * jump : -ce * cs * jump;
+      };
       // x direction
       const double ux = du(i, j);
-      if (ux < 0.0) {
-        const double flux =
-            m.area_x[m.node(i + 1, j)] * 0.5 * (u[m.node(i + 1, j)] + u[m.node(i + 1, j + 1)]) -
-            m.area_x[m.node(i, j)] * 0.5 * (u[m.node(i, j)] + u[m.node(i, j + 1)]);
-        if (flux < 0.0) {
-          const double g = ux / m.width_x(i);
-          const double psi =
-              limiter(du(i - 1, j) / m.width_x(i - 1), g, du(i + 1, j) / m.width_x(i + 1));
-          ws.q_x[c] = rho * (1.0 - psi) * (cq * ux * ux + cl * cs * std::abs(ux));
-        }
+      const double flux_x =
+          m.area_x[m.node(i + 1, j)] * 0.5 * (u[m.node(i + 1, j)] + u[m.node(i + 1, j + 1)]) -
+          m.area_x[m.node(i, j)] * 0.5 * (u[m.node(i, j)] + u[m.node(i, j + 1)]);
+      if ((ux < 0.0 && flux_x < 0.0) || (ce > 0.0 && ux > 0.0 && flux_x > 0.0)) {
+        const double psi = limiter(du(i - 1, j) / m.width_x(i - 1), ux / m.width_x(i),
+                                   du(i + 1, j) / m.width_x(i + 1));
+        ws.q_x[c] = rho * (1.0 - psi) * viscous_pressure(ux);
       }
       const double vy = dv(i, j);
-      if (vy < 0.0) {
-        const double flux =
-            m.area_y[m.node(i, j + 1)] * 0.5 * (v[m.node(i, j + 1)] + v[m.node(i + 1, j + 1)]) -
-            m.area_y[m.node(i, j)] * 0.5 * (v[m.node(i, j)] + v[m.node(i + 1, j)]);
-        if (flux < 0.0) {
-          const double g = vy / m.width_y(j);
-          const double psi =
-              limiter(dv(i, j - 1) / m.width_y(j - 1), g, dv(i, j + 1) / m.width_y(j + 1));
-          ws.q_y[c] = rho * (1.0 - psi) * (cq * vy * vy + cl * cs * std::abs(vy));
-        }
+      const double flux_y =
+          m.area_y[m.node(i, j + 1)] * 0.5 * (v[m.node(i, j + 1)] + v[m.node(i + 1, j + 1)]) -
+          m.area_y[m.node(i, j)] * 0.5 * (v[m.node(i, j)] + v[m.node(i + 1, j)]);
+      if ((vy < 0.0 && flux_y < 0.0) || (ce > 0.0 && vy > 0.0 && flux_y > 0.0)) {
+        const double psi = limiter(dv(i, j - 1) / m.width_y(j - 1), vy / m.width_y(j),
+                                   dv(i, j + 1) / m.width_y(j + 1));
+        ws.q_y[c] = rho * (1.0 - psi) * viscous_pressure(vy);
       }
     }
   }

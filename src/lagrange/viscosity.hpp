@@ -5,6 +5,10 @@
 // du the x-velocity jump across the cell, psi_x = max(0, min(1, (r_l + r_r)/2, 2 r_l, 2 r_r)),
 // r the ratios of neighbouring velocity gradients (Caramana, Shashkov & Whalen 1998, §3; Benson
 // 1992, §3.4). q_x acts on x faces only and q_y on y faces, so the energy stays compatible.
+// Optionally (numerics.q_expansion = c_e > 0) a linear term also acts in expansion, as a tension
+//   q_x = -rho (1 - psi_x) c_e c du                when du > 0 and the x-flux divergence > 0,
+// with the same limiter: it damps the lattice ringing of a sudden release (a stiff liquid against
+// a light gas) and vanishes in a smooth rarefaction (psi = 1); its work -q dV is >= 0 (heating).
 #include "core/workspace.hpp"
 #include "setup/problem.hpp"
 
