@@ -31,7 +31,8 @@ target_link_libraries(crater_lib PUBLIC tomlplusplus::tomlplusplus CLI11::CLI11 
 # The shipped material library (src/setup/material_library.cpp), also used by the fuzz build.
 set(CRATER_MATERIAL_LIBRARY_FILE "${CMAKE_SOURCE_DIR}/materials/library.toml")
 target_compile_definitions(crater_lib PUBLIC CRATER_VERSION="${PROJECT_VERSION}"
-  CRATER_MATERIAL_LIBRARY="${CRATER_MATERIAL_LIBRARY_FILE}")
+  CRATER_MATERIAL_LIBRARY="${CRATER_MATERIAL_LIBRARY_FILE}"
+  CRATER_TOOLS_DIR="${CMAKE_SOURCE_DIR}/tools")
 
 add_executable(crater src/app/main.cpp)
 target_link_libraries(crater PRIVATE crater_lib)

@@ -4,6 +4,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -123,6 +124,27 @@ TEST_F(MaterialCli, PureShearPathSitsOnTheFlowCurve) {
   EXPECT_EQ(end[14], 293.0);
   EXPECT_GT(end[13], 293.0);
   EXPECT_TRUE(fs::exists(dir_ / "out/material.toml"));
+}
+
+// `crater material` draws its CSV (tools/plot_material_csv.py, matplotlib): a PNG next to the
+// path's and the sweep's CSV, none with --no-plot.
+TEST_F(MaterialCli, WritesAPngPlotOfItsCsv) {
+  if (!fs::exists("/usr/bin/python3")) GTEST_SKIP() << "no /usr/bin/python3";
+  auto is_png = [&](const char* name) {  // the 8-byte PNG signature and a real image's size
+    std::ifstream in(dir_ / name, std::ios::binary);
+    unsigned char sig[8] = {};
+    in.read(reinterpret_cast<char*>(sig), 8);
+    const unsigned char png[8] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
+    return in.good() && std::equal(sig, sig + 8, png) && fs::file_size(dir_ / name) > 10000u;
+  };
+  ASSERT_EQ(crater("material " + deck() + " --path pure_shear --rate 1e5 --strain 0.5 -o out"), 0)
+      << slurp("stderr.txt");
+  EXPECT_TRUE(is_png("out/material.png")) << slurp("out/plot.log");
+  ASSERT_EQ(crater("material " + deck() + " --sweep temperature -o out"), 0);
+  EXPECT_TRUE(is_png("out/sweep_temperature.png")) << slurp("out/plot.log");
+  ASSERT_EQ(crater("material " + deck() + " --sweep rate --no-plot -o quiet"), 0);
+  EXPECT_TRUE(fs::exists(dir_ / "quiet/sweep_rate.csv"));
+  EXPECT_FALSE(fs::exists(dir_ / "quiet/sweep_rate.png"));
 }
 
 TEST_F(MaterialCli, BadInputExits2WithTheKey) {

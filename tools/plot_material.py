@@ -27,7 +27,7 @@ STRAINS = "0,0.1,0.5"
 
 
 def run(crater, deck, material, outdir):
-    base = [crater, "material", deck, "-o", outdir]
+    base = [crater, "material", deck, "--no-plot", "-o", outdir]
     if material:
         base += ["--material", material]
     for extra in (

@@ -33,7 +33,7 @@ LEG_NAMES = {0: "loading", 1: "unloading", 2: "tension"}
 
 
 def run(a):
-    base = [a.crater, "material", a.deck]
+    base = [a.crater, "material", a.deck, "--no-plot"]
     if a.material:
         base += ["--material", a.material]
     for extra in (

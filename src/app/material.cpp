@@ -10,7 +10,8 @@
 //       --density 2100 --unload -o out/edm3          (POREQST, a [porosity] table)
 //
 // Writes OUTDIR/material.csv (path; POREQST paths also OUTDIR/surfaces.csv) or
-// OUTDIR/sweep_<kind>.csv, and OUTDIR/material.toml (the resolved [materials.NAME] table).
+// OUTDIR/sweep_<kind>.csv, its plot (.png, matplotlib via tools/plot_material_csv.py; --no-plot
+// skips it) and OUTDIR/material.toml (the resolved [materials.NAME] table).
 // Docs: docs/materials.md.
 #include <fmt/format.h>
 
@@ -23,6 +24,7 @@
 #include <sstream>
 
 #include "app/commands.hpp"
+#include "app/material_plot.hpp"
 #include "io/atomic_file.hpp"
 #include "materials/porosity/porous_path.hpp"
 #include "materials/strength/material_point.hpp"
@@ -44,6 +46,7 @@ struct MaterialArgs {
   double energy = std::nan("");
   double density = std::nan("");  // porous paths: the density the confined loading reaches
   bool unload = false;
+  bool no_plot = false;
   std::vector<double> plastic_strains{0.0, 0.1, 0.5};
   double from = std::nan(""), to = std::nan("");
   int points = 81;
@@ -363,6 +366,7 @@ void add_material_command(CLI::App& app, CommandContext& ctx) {
   cmd->add_option("--points", a->points, "Sweep points")
       ->check(CLI::Range(1, 1000000))
       ->capture_default_str();
+  cmd->add_flag("--no-plot", a->no_plot, "Write the CSV only, without its PNG plot");
   cmd->callback([a, path_opt, &ctx] {
     try {
       toml::table resolved;
@@ -392,6 +396,16 @@ void add_material_command(CLI::App& app, CommandContext& ctx) {
         write_path(*a, m, dir);
       else
         write_sweep(*a, m, dir);
+      if (!a->no_plot) {
+        const auto csv = dir / (a->sweep.empty() ? std::string("material.csv")
+                                                 : fmt::format("sweep_{}.csv", a->sweep));
+        std::string why;
+        if (plot_material_csv(csv, why))
+          std::cout << "crater material: plot -> "
+                    << csv.parent_path() / (csv.stem().string() + ".png") << '\n';
+        else  // the CSV is the result; a missing plot is worth a warning, not a failure
+          std::cerr << "crater material: warning: no plot: " << why << '\n';
+      }
       ctx.exit_code = kExitOk;
     } catch (const BadInput& e) {
       std::cerr << e.what() << '\n';
