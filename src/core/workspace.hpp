@@ -1,6 +1,7 @@
 #pragma once
 // Scratch arrays of one Simulation, allocated once so the time loop never allocates.
 #include <cstddef>
+#include <cstdint>
 #include <vector>
 
 #include "mesh/mesh.hpp"
@@ -23,6 +24,9 @@ struct Workspace {
   std::vector<double> mom_flux_u, mom_flux_v, ke_flux;
   std::vector<double> face_mass_flux;  // momentum remap: total mass flux through each face
   std::vector<double> ke_defect;       // KE the momentum remap lost at each node
+  // Remap sweep: bit k set where material k has fluxes through the face (node-indexed like the
+  // fluxes); the per-material flux arrays hold meaningful values only there (no zero fill).
+  std::vector<std::uint32_t> face_materials;
 
   // Cell-sized.
   std::vector<double> q_x, q_y;        // directional artificial viscosity
@@ -56,6 +60,7 @@ struct Workspace {
       a->assign(nn, 0.0);
     for (auto* a : {&q_x, &q_y, &p_force, &vol_pre, &cell_mass_post}) a->assign(nc, 0.0);
     pure.assign(nc, -1);
+    face_materials.assign(nn, 0);
     mat.resize(nmat);
     for (std::size_t k = 0; k < nmat; ++k) {
       PerMaterial& m = mat[k];

@@ -1,7 +1,9 @@
 // Cell part of a remap sweep: material volume, mass and energy fluxes and the cell update.
 #include <algorithm>
 #include <array>
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <numbers>
 
 #include "remap/interface_normal.hpp"
@@ -24,6 +26,16 @@ inline double limited_correction(double up, double donor, double down, double si
   return (1.0 - sigma) * wind * std::min({a, b, ((1.0 + sigma) * a + (2.0 - sigma) * b) / 6.0});
 }
 
+// A stale flux read as +0 where the face carries none of the material: a bit mask, not a
+// branch or a select, so the sums keep the exact floating-point shape (and the same FMA
+// contraction) they had when the flux arrays were zero-filled for every face.
+inline std::uint64_t all_bits_if(bool keep) {
+  return keep ? ~std::uint64_t{0} : std::uint64_t{0};
+}
+inline double masked(double x, std::uint64_t keep) {
+  return std::bit_cast<double>(std::bit_cast<std::uint64_t>(x) & keep);
+}
+
 // Fraction of the flux slab of `donor` held by each present material (onion skin, void last).
 void slab_fractions(const Mesh& m, const State& s, std::size_t nmat, InterfaceMethod method, int i,
                     int j, Direction dir, bool out_high, double flux_volume,
@@ -36,7 +48,7 @@ void slab_fractions(const Mesh& m, const State& s, std::size_t nmat, InterfaceMe
     if (s.mat[mat].vf[c] > 0.0) order[k++] = mat;
   if (s.mat[0].vf[c] > 0.0) order[k++] = 0;
   const std::size_t count = k;
-  for (std::size_t q = 0; q < nmat; ++q) frac[q] = 0.0;
+  frac.fill(0.0);    // fixed size: inline stores, not a memset call
   if (count == 0) {  // an empty donor (never in a valid state): take it as void, never index -1
     frac[0] = 1.0;
     return;
@@ -159,15 +171,7 @@ void remap_cells(Direction dir, bool last, const Problem& pb, State& s, Workspac
     for (int i = ilo; i <= ihi; ++i) {
       const std::size_t f = m.node(i, j);
       const double F = flux[f];
-      for (std::size_t k = 0; k < nmat; ++k) {
-        ws.mat[k].f_vol[f] = 0.0;
-        ws.mat[k].f_mass[f] = 0.0;
-        ws.mat[k].f_energy[f] = 0.0;
-        if (s.mat[k].has_strength()) {
-          auto& w = ws.mat[k];
-          w.f_sxx[f] = w.f_syy[f] = w.f_sxy[f] = w.f_eps[f] = w.f_dmg[f] = w.f_rhoi[f] = 0.0;
-        }
-      }
+      ws.face_materials[f] = 0;
       if (F == 0.0) continue;
       const bool pos = F > 0.0;
       // donor, upwind (beyond the donor) and downwind (the acceptor) cells
@@ -175,36 +179,12 @@ void remap_cells(Direction dir, bool last, const Problem& pb, State& s, Workspac
       const int iu = pos ? id - di : id + di, ju = pos ? jd - dj : jd + dj;
       const int iw = pos ? i : i - di, jw = pos ? j : j - dj;
       const std::size_t D = m.cell(id, jd), U = m.cell(iu, ju), W = m.cell(iw, jw);
-      const double aF = std::abs(F);
-      if (ws.pure[D] >= 0) {
-        for (std::size_t k = 0; k < nmat; ++k) frac[k] = 0.0;
-        frac[static_cast<std::size_t>(ws.pure[D])] = 1.0;
-      } else {
-        slab_fractions(m, s, nmat, pb.numerics.interface, id, jd, dir, pos, aF, frac);
-        // Never take more of a material than the donor holds; the rest goes to the others.
-        double excess = 0.0, room = 0.0;
-        for (std::size_t k = 0; k < nmat; ++k) {
-          const double have = s.mat[k].vf[D] * ws.vol_pre[D];
-          if (frac[k] * aF > have) {
-            excess += frac[k] * aF - have;
-            frac[k] = have / aF;
-          } else {
-            room += have - frac[k] * aF;
-          }
-        }
-        if (excess > 0.0 && room > 0.0) {
-          const double scale = std::min(excess / room, 1.0);
-          for (std::size_t k = 0; k < nmat; ++k) {
-            const double have = s.mat[k].vf[D] * ws.vol_pre[D];
-            if (frac[k] * aF < have) frac[k] += scale * (have - frac[k] * aF) / aF;
-          }
-        }
-      }
-      for (std::size_t k = 0; k < nmat; ++k) {
-        if (frac[k] <= 0.0) continue;
-        const double fv = F * frac[k];
+      // Material k's share fv of the face flux, with its mass, energy and (solids) the mass
+      // fluxes of its stress, plastic strain, damage and rho_i.
+      auto material_fluxes = [&](std::size_t k, double fv) {
+        ws.face_materials[f] |= std::uint32_t{1} << k;
         ws.mat[k].f_vol[f] = fv;
-        if (k == 0) continue;
+        if (k == 0) return;
         const MaterialState& ms = s.mat[k];
         const double vD = ms.vf[D] * ws.vol_pre[D];
         const bool smooth = ms.vf[U] > 0.0 && ms.vf[W] > 0.0 && vD > 0.0;
@@ -232,7 +212,35 @@ void remap_cells(Direction dir, bool last, const Problem& pb, State& s, Workspac
           w.f_dmg[f] = fm * ms.damage[D];
           w.f_rhoi[f] = fm * ms.rho_i[D];
         }
+      };
+      // A pure donor (most faces) gives the whole flux to its material: fraction 1, so fv = F
+      // exactly, without filling and reading back a fraction array (a memset) per face.
+      if (ws.pure[D] >= 0) {
+        material_fluxes(static_cast<std::size_t>(ws.pure[D]), F);
+        continue;
       }
+      const double aF = std::abs(F);
+      slab_fractions(m, s, nmat, pb.numerics.interface, id, jd, dir, pos, aF, frac);
+      // Never take more of a material than the donor holds; the rest goes to the others.
+      double excess = 0.0, room = 0.0;
+      for (std::size_t k = 0; k < nmat; ++k) {
+        const double have = s.mat[k].vf[D] * ws.vol_pre[D];
+        if (frac[k] * aF > have) {
+          excess += frac[k] * aF - have;
+          frac[k] = have / aF;
+        } else {
+          room += have - frac[k] * aF;
+        }
+      }
+      if (excess > 0.0 && room > 0.0) {
+        const double scale = std::min(excess / room, 1.0);
+        for (std::size_t k = 0; k < nmat; ++k) {
+          const double have = s.mat[k].vf[D] * ws.vol_pre[D];
+          if (frac[k] * aF < have) frac[k] += scale * (have - frac[k] * aF) / aF;
+        }
+      }
+      for (std::size_t k = 0; k < nmat; ++k)
+        if (frac[k] > 0.0) material_fluxes(k, F * frac[k]);
     }
   }
 
@@ -245,24 +253,35 @@ void remap_cells(Direction dir, bool last, const Problem& pb, State& s, Workspac
     for (int i = 0; i < m.nx; ++i) {
       const std::size_t c = m.cell(i, j);
       const std::size_t lo = m.node(i, j), hi = m.node(i + di, j + dj);
+      const std::uint32_t at_lo = ws.face_materials[lo], at_hi = ws.face_materials[hi];
       double vtot = 0.0;
       for (std::size_t k = 0; k < nmat; ++k) {
         const MaterialState& ms = s.mat[k];
+        const std::uint32_t bit = std::uint32_t{1} << k;
+        const bool from_lo = (at_lo & bit) != 0, from_hi = (at_hi & bit) != 0;
+        if (!from_lo && !from_hi && !(ms.vf[c] > 0.0)) {
+          // Absent and no flux (most cells for most materials): empty, as the sums below give.
+          vol[k] = 0.0;
+          mass[k] = 0.0;
+          continue;
+        }
+        // A face without this material's flux counts zero (its flux arrays are not cleared).
+        const auto& w = ws.mat[k];
+        const std::uint64_t keep_lo = all_bits_if(from_lo), keep_hi = all_bits_if(from_hi);
+        auto net = [&](const std::vector<double>& a, double here) {
+          return here + masked(a[lo], keep_lo) - masked(a[hi], keep_hi);
+        };
         const double v0 = ms.vf[c] * ws.vol_pre[c];
-        vol[k] = std::max(v0 + ws.mat[k].f_vol[lo] - ws.mat[k].f_vol[hi], 0.0);
+        vol[k] = std::max(net(w.f_vol, v0), 0.0);
         vtot += vol[k];
         if (k == 0) continue;
-        mass[k] = v0 * ms.rho[c] + ws.mat[k].f_mass[lo] - ws.mat[k].f_mass[hi];
-        energy[k] = v0 * ms.rho[c] * ms.sie[c] + ws.mat[k].f_energy[lo] - ws.mat[k].f_energy[hi];
+        mass[k] = net(w.f_mass, v0 * ms.rho[c]);
+        energy[k] = net(w.f_energy, v0 * ms.rho[c] * ms.sie[c]);
         if (ms.has_strength()) {
-          const auto& w = ws.mat[k];
           const double m0 = v0 * ms.rho[c];
-          solid[k] = {m0 * ms.sxx[c] + w.f_sxx[lo] - w.f_sxx[hi],
-                      m0 * ms.syy[c] + w.f_syy[lo] - w.f_syy[hi],
-                      m0 * ms.sxy[c] + w.f_sxy[lo] - w.f_sxy[hi],
-                      m0 * ms.eps_p[c] + w.f_eps[lo] - w.f_eps[hi],
-                      m0 * ms.damage[c] + w.f_dmg[lo] - w.f_dmg[hi],
-                      m0 * ms.rho_i[c] + w.f_rhoi[lo] - w.f_rhoi[hi]};
+          solid[k] = {net(w.f_sxx, m0 * ms.sxx[c]),    net(w.f_syy, m0 * ms.syy[c]),
+                      net(w.f_sxy, m0 * ms.sxy[c]),    net(w.f_eps, m0 * ms.eps_p[c]),
+                      net(w.f_dmg, m0 * ms.damage[c]), net(w.f_rhoi, m0 * ms.rho_i[c])};
         }
       }
       const double vcell = last ? m.volume[c] : vtot;

@@ -6,6 +6,7 @@
 // numerics.kinetic_energy_fix is on, so total energy is conserved to round-off.
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 
 #include "remap/sweep.hpp"
 
@@ -41,8 +42,10 @@ void remap_momentum(Direction dir, const Problem& pb, State& s, Workspace& ws) {
   for (int j = gj0; j <= gj1; ++j)
     for (int i = gi0; i <= gi1; ++i) {
       const std::size_t f = m.node(i, j);
+      // Only materials flagged at the face have fluxes there (remap_cells clears no arrays).
+      const std::uint32_t at = ws.face_materials[f];
       double g = 0.0;
-      for (std::size_t k = 1; k < nmat; ++k) g += ws.mat[k].f_mass[f];
+      for (std::size_t k = 1; k < nmat; ++k) g += (at >> k) & 1U ? ws.mat[k].f_mass[f] : 0.0;
       G[f] = g;
     }
 
