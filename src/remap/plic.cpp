@@ -16,9 +16,11 @@ struct Vertex {
 // Polygon moments of the clipped rectangle: area and integral of x dA (shoelace formulas).
 double polygon_measure(const std::array<Vertex, 8>& p, int n, bool rz) {
   double a = 0.0, mx = 0.0;
+  // Edge k runs from vertex k to k + 1, the last back to vertex 0 (no `% n`: an integer
+  // division per vertex was a visible share of the remap's PLIC time).
   for (int k = 0; k < n; ++k) {
     const Vertex& s = p[static_cast<std::size_t>(k)];
-    const Vertex& e = p[static_cast<std::size_t>((k + 1) % n)];
+    const Vertex& e = p[static_cast<std::size_t>(k + 1 < n ? k + 1 : 0)];
     const double cross = s.x * e.y - e.x * s.y;
     a += cross;
     mx += (s.x + e.x) * cross;
@@ -37,7 +39,7 @@ double rect_volume(const Rect& r, bool rz) {
 
 double cut_volume(const Rect& r, double nx, double ny, double cx, double cy, double d, bool rz) {
   const std::array<Vertex, 4> box{{{r.x0, r.y0}, {r.x1, r.y0}, {r.x1, r.y1}, {r.x0, r.y1}}};
-  std::array<double, 4> g{};
+  std::array<double, 4> g;
   bool all_in = true, all_out = true;
   for (std::size_t k = 0; k < 4; ++k) {
     g[k] = nx * (box[k].x - cx) + ny * (box[k].y - cy) - d;
@@ -47,7 +49,7 @@ double cut_volume(const Rect& r, double nx, double ny, double cx, double cy, dou
   if (all_in) return rect_volume(r, rz);
   if (all_out) return 0.0;
   // Sutherland-Hodgman against one half-plane.
-  std::array<Vertex, 8> out{};
+  std::array<Vertex, 8> out;  // only [0, n) is read: no zero fill
   int n = 0;
   for (std::size_t k = 0; k < 4; ++k) {
     const std::size_t k1 = (k + 1) % 4;
