@@ -46,16 +46,23 @@ inline strength::StrengthState strength_state(const Material& mat, const Materia
   st.eps_rate = rate;
   st.p = ms.p[c];
   st.sie = ms.sie[c];
-  st.T = eos::temperature(mat.eos, ms.rho[c], ms.sie[c]);
+  // Left at its default where the model does not read it (it is called per cell and phase).
+  if (strength::uses_temperature(*mat.strength))
+    st.T = eos::temperature(mat.eos, ms.rho[c], ms.sie[c]);
   return st;
 }
 
-// A porous solid's value on its intermediate surface (eq. 2.6) from the dense one.
+// A porous solid's value on its intermediate surface (eq. 2.6) from the dense one, with the
+// model's softening f at the cell's energy.
+inline double porous_value(const Material& mat, const MaterialState& ms, std::size_t c,
+                           double dense, double virgin, double f) {
+  if (!mat.porosity || !ms.has_strength()) return dense;
+  return porosity::porous_modulus(*mat.porosity, dense, f, virgin, ms.rho_i[c]);
+}
 inline double porous_value(const Material& mat, const MaterialState& ms, std::size_t c,
                            double dense, double virgin) {
   if (!mat.porosity || !ms.has_strength()) return dense;
-  const double f = strength::softening(*mat.strength, ms.sie[c]);
-  return porosity::porous_modulus(*mat.porosity, dense, f, virgin, ms.rho_i[c]);
+  return porous_value(mat, ms, c, dense, virgin, strength::softening(*mat.strength, ms.sie[c]));
 }
 
 // Shear modulus of solid `mat` in cell c (the time step's longitudinal sound speed).
@@ -70,9 +77,10 @@ inline Moduli material_moduli(const Material& mat, const MaterialState& ms, std:
                               double rate) {
   const strength::StrengthState st = strength_state(mat, ms, c, rate);
   Moduli md{strength::shear_modulus(*mat.strength, st), strength::yield_stress(*mat.strength, st)};
-  if (mat.porosity) {
-    md.G = porous_value(mat, ms, c, md.G, mat.porosity->G0);
-    md.Y = porous_value(mat, ms, c, md.Y, mat.porosity->Y0);
+  if (mat.porosity && ms.has_strength()) {
+    const double f = strength::softening(*mat.strength, ms.sie[c]);  // once for both
+    md.G = porous_value(mat, ms, c, md.G, mat.porosity->G0, f);
+    md.Y = porous_value(mat, ms, c, md.Y, mat.porosity->Y0, f);
   }
   return md;
 }

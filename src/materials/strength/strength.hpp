@@ -20,6 +20,12 @@ inline double shear_modulus(const Model& m, const StrengthState& s) {
   return std::visit([&](const auto& x) { return x.shear_modulus(s); }, m);
 }
 
+// Whether a model reads the temperature (only Johnson-Cook's thermal factor does), so callers
+// can skip computing it for the others.
+inline bool uses_temperature(const Model& m) {
+  return std::holds_alternative<JohnsonCook>(m);
+}
+
 // The energy softening f(e) a model applies to its yield and shear modulus (eq. 2.3); 1 for
 // models without one.
 inline double softening(const Model& m, double sie) {
