@@ -31,13 +31,11 @@ struct BenchResult {
   double ns_per_cell_update = 0.0;
 };
 
-constexpr long kWarmupSteps = 3;
-
 BenchResult time_problem(const BenchProblem& b, long steps, int threads) {
   const Problem p = build_bench_problem(b);
   Simulation sim(p);
   // Warm-up: first-touch pages, caches and any lazily built tables out of the timing.
-  for (long k = 0; k < kWarmupSteps; ++k) sim.step(p.time.t_end);
+  for (long k = 0; k < b.warmup_steps; ++k) sim.step(p.time.t_end);
   const auto t0 = std::chrono::steady_clock::now();
   for (long k = 0; k < steps; ++k) sim.step(p.time.t_end);
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -58,7 +56,8 @@ void add_bench_command(CLI::App& app, CommandContext& ctx) {
   auto args = std::make_shared<BenchArgs>();
   CLI::App* cmd = app.add_subcommand("bench", "Time the solver on built-in problems");
   cmd->add_flag("--json", args->json, "Print a JSON list instead of a table");
-  cmd->add_option("--steps", args->steps, "Timed steps per problem (after 3 warm-up steps)")
+  cmd->add_option("--steps", args->steps,
+                  "Timed steps per problem (after the problem's warm-up steps)")
       ->check(CLI::Range(1L, 1000000L));
   cmd->add_option("--threads", args->threads, "OpenMP threads (default: OMP_NUM_THREADS)")
       ->check(CLI::Range(1, 4096));

@@ -62,6 +62,37 @@ center = [0.0, 0.6e-3]
 radius = 0.5e-3
 speed = 2000.0
 )"},
+      {"impact_steel_graphite", R"(
+[problem]
+name = "impact_steel_graphite"
+geometry = "axisymmetric"
+[mesh]
+cell_size = 50.0e-6
+x = { lo = 0.0, hi = 2.5e-3, extend_hi = 12.5e-3, ratio = 1.05, max_cell_size = 0.5e-3 }
+y = { lo = -4.0e-3, hi = 0.75e-3, extend_lo = 11.0e-3, extend_hi = 1.25e-3, ratio = 1.05, max_cell_size = 0.5e-3 }
+[time]
+end = 15.0e-6
+[boundaries]
+x_lo = "axis"
+x_hi = "outflow"
+y_lo = "outflow"
+y_hi = "outflow"
+[objects.target]
+shape = "box"
+material = "edm3_yg1"
+x = [0.0, 15.0e-3]
+y = [-15.0e-3, 0.0]
+sie = 0.0
+[objects.projectile]
+shape = "sphere"
+material = "steel_52100_jc"
+center = [0.0, 0.25e-3]
+radius = 0.25e-3
+sie = 0.0
+speed = 2685.0
+direction = [0.0, -1.0]
+)",
+       150},
   };
 }
 
