@@ -137,4 +137,20 @@ TEST_F(CliSmoke, BenchJson) {
   EXPECT_NE(r.out.find("\"ns_per_cell_update\""), std::string::npos) << r.out;
 }
 
+// The study's bench case is the example deck at 50 um: the same mesh (its cell count from
+// `crater check` on the deck), and it runs through its warm-up into the timed steps.
+TEST_F(CliSmoke, BenchStudyImpactMatchesTheDeck) {
+  const std::string deck = std::string(CRATER_SOURCE_DIR) + "/examples/steel_on_edm3.toml";
+  const auto c = crater("check '" + deck + "' --set mesh.cell_size=50e-6");
+  ASSERT_EQ(c.code, 0) << c.err;
+  const auto eq = c.out.find(" = ");
+  const auto end = c.out.find(" cells", eq);
+  ASSERT_NE(end, std::string::npos) << c.out;
+  const std::string cells = c.out.substr(eq + 3, end - eq - 3);
+  const auto r = crater("bench --json --steps 1 --threads 1 --only impact_steel_graphite");
+  EXPECT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("\"name\": \"impact_steel_graphite\""), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("\"cells\": " + cells + ","), std::string::npos) << cells << "\n" << r.out;
+}
+
 }  // namespace
