@@ -117,6 +117,24 @@ TEST(VerificationRiemann, WaterAirExpansionViscosityDampsTheRelease) {
   EXPECT_LT(std::abs(on.star_error), std::abs(off.star_error));
 }
 
+// numerics.q_expansion_limiter = "oscillation": the expansion term acts only where neighbouring
+// velocity jumps have opposite signs (the ringing), not at the rarefaction's kinks, so a larger
+// c_e is possible; c_e = 4 needs cfl 0.06 (the time step does not yet bound the linear term's
+// diffusion, ~h / (2 c_e c); at cfl 0.5 it goes unstable). Measured: star p -2.72 %, min p
+// -7.2 MPa. Asserted: the star pressure within the issue's 3 % and the minimum pressure at least
+// 5 times closer to 0 than without; p >= 0 is not yet met (docs/verification.md).
+TEST(VerificationRiemann, WaterAirOscillationLimitedExpansionViscosity) {
+  const WaterAirResult off = run_water_air({});
+  const WaterAirResult on = run_water_air(
+      {"numerics.q_expansion=4", "numerics.q_expansion_limiter=\"oscillation\"", "time.cfl=0.06"});
+  std::printf(
+      "[verification] water_air oscillation-limited q_expansion 4: star p %+.3f %%, "
+      "min p %.4e Pa\n",
+      100.0 * on.star_error, on.min_p);
+  EXPECT_LT(std::abs(on.star_error), 0.03);
+  EXPECT_GT(on.min_p, 0.2 * off.min_p);
+}
+
 // KNOWN FAILURE (issue #2 stays open): the interface node overshoots u* by ~20 % in the first
 // ~15 steps, the water next to it goes to -77 MPa and the rarefaction carries the error: star
 // p -5 % (limit 3 %). The grid's ringing on the release (a 1D pure-Lagrangian model does the

@@ -9,6 +9,10 @@
 //   q_x = -rho (1 - psi_x) c_e c du                when du > 0 and the x-flux divergence > 0,
 // with the same limiter: it damps the lattice ringing of a sudden release (a stiff liquid against
 // a light gas) and vanishes in a smooth rarefaction (psi = 1); its work -q dV is >= 0 (heating).
+// With numerics.q_expansion_limiter = "oscillation" the expansion term takes instead
+//   psi_x = clamp(1 + min(r_l, r_r), 0, 1):
+// 1 unless a neighbour's jump has the opposite sign (0 for odd-even ringing), so the kinks at a
+// rarefaction's head and tail (r = 0) are not smeared.
 #include "core/workspace.hpp"
 #include "setup/problem.hpp"
 

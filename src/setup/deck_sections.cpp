@@ -188,7 +188,13 @@ void read_time(TableReader r, TimeControls& t) {
 void read_numerics(TableReader r, Numerics& n) {
   n.q_quadratic = r.number("q_quadratic", n.q_quadratic, Range::closed(0.0, 10.0));
   n.q_linear = r.number("q_linear", n.q_linear, Range::closed(0.0, 10.0));
-  n.q_expansion = r.number("q_expansion", n.q_expansion, Range::closed(0.0, 2.0));
+  n.q_expansion = r.number("q_expansion", n.q_expansion, Range::closed(0.0, 5.0));
+  const std::string exp_limiter =
+      r.string("q_expansion_limiter",
+               n.q_expansion_limiter == ExpansionLimiter::oscillation ? "oscillation" : "monotonic",
+               {"monotonic", "oscillation"});
+  n.q_expansion_limiter =
+      exp_limiter == "oscillation" ? ExpansionLimiter::oscillation : ExpansionLimiter::monotonic;
   n.vf_min = r.number("vf_min", n.vf_min, Range::closed(0.0, 0.1));
   n.pressure_relaxation = r.boolean("pressure_relaxation", n.pressure_relaxation);
   n.kinetic_energy_fix = r.boolean("kinetic_energy_fix", n.kinetic_energy_fix);

@@ -60,11 +60,16 @@ struct TimeControls {
   long max_steps = 10000000;
 };
 
+enum class ExpansionLimiter { monotonic, oscillation };
+
 struct Numerics {
   double q_quadratic = 2.0;  // coefficient of rho (L div u)^2
   double q_linear = 0.1;     // coefficient of rho c L |div u|
-  // Linear viscosity in expansion (a tension -rho c_e c du, same limiter); 0 = compression only.
+  // Linear viscosity in expansion (a tension -rho c_e c du); 0 = compression only.
   double q_expansion = 0.0;
+  // Limiter of the expansion term: the compressive one (monotonic: acts at every kink) or one
+  // that acts only where the velocity jumps oscillate cell to cell (lagrange/viscosity.hpp).
+  ExpansionLimiter q_expansion_limiter = ExpansionLimiter::monotonic;
   // Fractions below this are cleaned conservatively (mass and energy kept; the sliver's
   // volume changes material, so keep it small: 1e-9 keeps material volumes to ~1e-12).
   double vf_min = 1e-9;
