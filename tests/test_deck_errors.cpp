@@ -62,6 +62,10 @@ TEST(DeckErrors, WrongType) {
 TEST(DeckErrors, OutOfRangeGivesAllowedRange) {
   expect_error(kBase + "[numerics]\nvf_min = 0.5\n",
                {"deck.toml:14:", "numerics.vf_min = 0.5", "out of range", "[0, 0.1]"});
+  expect_error(kBase + "[numerics]\nheat_linear = -0.1\n",
+               {"deck.toml:14:", "numerics.heat_linear = -0.1", "out of range", "[0, 2]"});
+  expect_error(kBase + "[numerics]\nheat_quadratic = 3.0\n",
+               {"deck.toml:14:", "numerics.heat_quadratic = 3.0", "out of range", "[0, 2]"});
   std::string deck = kBase;
   deck.replace(deck.find("end = 0.1"), 9, "end = 0.1\ncfl = 1.5");
   expect_error(deck, {"deck.toml:6:", "time.cfl = 1.5", "(0, 1]"});

@@ -49,6 +49,8 @@ q_linear = 0.2
 vf_min = 1e-8
 pressure_relaxation = false
 kinetic_energy_fix = false
+heat_linear = 0.25
+heat_quadratic = 1.5
 [boundaries]
 x_lo = "wall"
 x_hi = "outflow"
@@ -92,6 +94,8 @@ y = [0.0, 0.25]
   EXPECT_DOUBLE_EQ(p.numerics.vf_min, 1e-8);
   EXPECT_FALSE(p.numerics.pressure_relaxation);
   EXPECT_FALSE(p.numerics.kinetic_energy_fix);
+  EXPECT_DOUBLE_EQ(p.numerics.heat_linear, 0.25);
+  EXPECT_DOUBLE_EQ(p.numerics.heat_quadratic, 1.5);
   EXPECT_EQ(p.boundaries[crater::x_lo].kind, crater::BoundaryKind::reflective);
   EXPECT_EQ(p.boundaries[crater::x_hi].kind, crater::BoundaryKind::outflow);
   EXPECT_EQ(p.boundaries[crater::y_lo].kind, crater::BoundaryKind::fixed_velocity);

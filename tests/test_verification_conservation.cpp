@@ -5,18 +5,22 @@
 #include <gtest/gtest.h>
 #include <omp.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <string>
+#include <vector>
 
 #include "support/verification_support.hpp"
 
 namespace crater {
 namespace {
 
-void check_conservation(const char* deck) {
-  const Problem pb = testing::load_verification_deck(deck);
+// Returns the final energies of material 1.
+std::vector<double> check_conservation(const char* deck,
+                                       const std::vector<std::string>& overrides = {}) {
+  const Problem pb = testing::load_verification_deck(deck, overrides);
   Simulation sim(pb);
   const ConservedTotals a = sim.totals();
   sim.run_to(pb.time.t_end, pb.time.max_steps);
@@ -32,13 +36,27 @@ void check_conservation(const char* deck) {
   EXPECT_GT(b.kinetic_energy, 0.01 * b.total_energy());  // something did move
   EXPECT_LE(dm, 1e-10);
   EXPECT_LE(de, 1e-10);
+  return sim.state().mat[1].sie;
 }
+
+// Artificial heat conduction (numerics.heat_*) moves energy between cells face by face: the
+// totals stay exact. The blasts are two gases, so it also runs beside (not across) an interface.
+const std::vector<std::string> kHeatConduction = {"numerics.heat_linear=1.0",
+                                                  "numerics.heat_quadratic=1.0"};
 
 TEST(VerificationConservation, BlastDiscPlanar) {
   check_conservation("blast_disc_xy.toml");
 }
 TEST(VerificationConservation, BlastSphereRZ) {
   check_conservation("blast_sphere_rz.toml");
+}
+TEST(VerificationConservation, BlastSphereRZWithHeatConduction) {
+  const std::vector<double> off = check_conservation("blast_sphere_rz.toml");
+  const std::vector<double> on = check_conservation("blast_sphere_rz.toml", kHeatConduction);
+  // It did act: the energies differ from the run without it.
+  double diff = 0.0;
+  for (std::size_t c = 0; c < on.size(); ++c) diff = std::max(diff, std::abs(on[c] - off[c]));
+  EXPECT_GT(diff, 0.0);
 }
 
 // Bitwise equality of two arrays (NaN-safe, -0 vs +0 distinguished). Returns the mismatches.
@@ -49,19 +67,20 @@ std::size_t mismatches(const std::vector<double>& a, const std::vector<double>& 
   return n;
 }
 
-State run_with_threads(const char* deck, int threads, long steps) {
+State run_with_threads(const char* deck, int threads, long steps,
+                       const std::vector<std::string>& overrides) {
   omp_set_num_threads(threads);
-  const Problem pb = testing::load_verification_deck(deck);
+  const Problem pb = testing::load_verification_deck(deck, overrides);
   Simulation sim(pb);
   sim.run_to(pb.time.t_end, steps);
   return sim.state();
 }
 
-void check_determinism(const char* deck) {
+void check_determinism(const char* deck, const std::vector<std::string>& overrides = {}) {
   const int saved = omp_get_max_threads();
   const long steps = 150;
-  const State s1 = run_with_threads(deck, 1, steps);
-  const State s2 = run_with_threads(deck, 2, steps);
+  const State s1 = run_with_threads(deck, 1, steps, overrides);
+  const State s2 = run_with_threads(deck, 2, steps, overrides);
   omp_set_num_threads(saved);
   EXPECT_EQ(s1.step, s2.step);
   EXPECT_EQ(std::memcmp(&s1.time, &s2.time, sizeof(double)), 0);
@@ -99,6 +118,9 @@ TEST(VerificationDeterminism, OneVersusTwoThreadsPlanar) {
 }
 TEST(VerificationDeterminism, OneVersusTwoThreadsRZ) {
   check_determinism("blast_sphere_rz.toml");
+}
+TEST(VerificationDeterminism, OneVersusTwoThreadsRZWithHeatConduction) {
+  check_determinism("blast_sphere_rz.toml", kHeatConduction);
 }
 
 }  // namespace

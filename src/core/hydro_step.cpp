@@ -10,9 +10,11 @@
 //   Remap phase (directionally split, the order alternating each step)
 //     6. sweep 1: material volume/mass/energy fluxes (Youngs PLIC), cell update, momentum
 //     7. sweep 2: the same in the other direction, back to the fixed mesh volumes
-//     8. clean-up of tiny fractions; EOS and mixture for the next step
+//     8. clean-up of tiny fractions; artificial heat conduction (optional); EOS and mixture
+//        for the next step
 #include "core/simulation.hpp"
 #include "lagrange/eos_update.hpp"
+#include "lagrange/heat_conduction.hpp"
 #include "lagrange/lagrange_step.hpp"
 #include "lagrange/pressure_relaxation.hpp"
 #include "lagrange/stress_update.hpp"
@@ -55,6 +57,7 @@ void Simulation::hydro_step(double dt) {
   remap_cells(second, true, problem_, s, ws_);
   remap_momentum(second, problem_, s, ws_);
   clean_small_fractions(problem_, s);
+  conduct_heat(m, problem_.numerics, dt, s, ws_);
 
   prepare_state();
 }

@@ -23,6 +23,7 @@ struct Workspace {
   std::vector<double> mom_flux_u, mom_flux_v, ke_flux;
   std::vector<double> face_mass_flux;  // momentum remap: total mass flux through each face
   std::vector<double> ke_defect;       // KE the momentum remap lost at each node
+  std::vector<double> heat_flux_x, heat_flux_y;  // artificial conduction: energy through each face
 
   // Cell-sized.
   std::vector<double> q_x, q_y;        // directional artificial viscosity
@@ -50,9 +51,10 @@ struct Workspace {
   void allocate(const Mesh& mesh, const std::vector<bool>& solid) {
     const std::size_t nmat = solid.size();
     const std::size_t nn = mesh.node_count(), nc = mesh.cell_count();
-    for (auto* a : {&u1, &v1, &node_mass, &vol_flux_x, &vol_flux_y, &node_flux, &node_mass_pre,
-                    &node_mass_post, &mom_flux_u, &mom_flux_v, &ke_flux, &ke_defect,
-                    &face_mass_flux, &node_area_mass, &node_weight, &work_flux_x, &work_flux_y})
+    for (auto* a :
+         {&u1, &v1, &node_mass, &vol_flux_x, &vol_flux_y, &node_flux, &node_mass_pre,
+          &node_mass_post, &mom_flux_u, &mom_flux_v, &ke_flux, &ke_defect, &face_mass_flux,
+          &node_area_mass, &node_weight, &work_flux_x, &work_flux_y, &heat_flux_x, &heat_flux_y})
       a->assign(nn, 0.0);
     for (auto* a : {&q_x, &q_y, &p_force, &vol_pre, &cell_mass_post}) a->assign(nc, 0.0);
     pure.assign(nc, -1);

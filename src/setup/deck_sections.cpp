@@ -199,6 +199,8 @@ void read_numerics(TableReader r, Numerics& n) {
   const std::string forces = r.string("rz_forces", n.rz_area_weighted ? "area_weighted" : "volume",
                                       {"area_weighted", "volume"});
   n.rz_area_weighted = forces == "area_weighted";
+  n.heat_linear = r.number("heat_linear", n.heat_linear, Range::closed(0.0, 2.0));
+  n.heat_quadratic = r.number("heat_quadratic", n.heat_quadratic, Range::closed(0.0, 2.0));
   r.finish();
 }
 

@@ -74,6 +74,10 @@ struct Numerics {
   // RZ nodal forces: area-weighted (Wilkins; a = planar force / planar-area mass) or
   // volume-consistent (true face areas / true nodal mass). Identical in planar geometry.
   bool rz_area_weighted = false;
+  // Artificial heat conduction in shocked single-material cells (lagrange/heat_conduction.hpp):
+  // kappa = rho h (heat_linear c + heat_quadratic |du|); both 0 = off.
+  double heat_linear = 0.0;
+  double heat_quadratic = 0.0;
 };
 
 struct OutputControls {
