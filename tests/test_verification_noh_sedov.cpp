@@ -77,12 +77,11 @@ void run_noh(const std::vector<std::string>& overrides, bool check) {
   }
 }
 
-// The deck's 200 x 200 is asserted; 100 x 100 is printed to show the trend.
-// KNOWN FAILURE (issue #2 stays open): at 200 x 200 the plateau is 57.2 (-10.7 %) and the shock
-// runs ~5 % ahead on the axis and along r (wall heating behind the converging shock: the energy
-// per mass is 0.539 inside R = 0.1, growing with the viscosity; the KE fix does not pre-heat the
-// infall, docs/verification.md). Disabled, not loosened; run with --gtest_also_run_disabled_tests.
-TEST(VerificationNohSedov, DISABLED_NohSphericalRZ) {
+// The deck's 200 x 200 is asserted; 100 x 100 is printed to show the trend. The deck sets the
+// numerics that pass (heat conduction, c_q = 1 with no linear q, area-weighted RZ forces; its
+// comment and docs/verification.md say why): plateau 62.0 (-3.1 %), shock +1.4 % on the axis,
+// +2.1 % along r, -0.1 % on the diagonal. With the default numerics it fails (57.2, +5.3 %).
+TEST(VerificationNohSedov, NohSphericalRZ) {
   run_noh({"mesh.x.cells=100", "mesh.y.cells=100"}, false);
   run_noh({}, true);
 }
