@@ -122,7 +122,9 @@ TEST(StudyRegression, R1RiseCraterGrowthAndPlSensitivityAt50um) {
 // The findings crater does NOT reproduce yet (known failure, docs/study.md; tolerances are the
 // issue's): the PPD maximum between 1700 and 2700 m/s with a fall below 75 % of it by 3500 m/s,
 // and the projectile intact at and below 2685 m/s but failed at and above 3200 m/s. At 50 um
-// the computed PPD still rises at 3500 m/s and the JC projectile is damaged from 2300 m/s.
+// the computed PPD still rises to 3500 m/s (6.32 d_p, JC) and the projectile never fails: intact
+// at and below 2685 m/s as required (the damage once seen there was slivers in mixed cells with
+// void, mended in lagrange/volume_share.hpp), but also at 3200 and 3500 m/s.
 TEST(StudyRegression, DISABLED_PpdPeakAndProjectileFailureThresholdAt50um) {
   const fs::path base = scratch("peak");
   const std::vector<double> speeds = {1100, 1800, 2300, 2685, 3200, 3500};
