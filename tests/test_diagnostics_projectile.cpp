@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <utility>
 
 #include "diagnostics/projectile_condition.hpp"
 #include "diagnostics/projectile_outline.hpp"
@@ -27,6 +28,15 @@ testing::ImpactScene sphere_scene() {
       });
   testing::finish_scene(s);
   return s;
+}
+
+// The first cell (row by row) on the sphere's edge holding a sliver of steel (0 < fraction < 0.2,
+// below the 0.5 presence threshold); (-1, -1) if none.
+std::pair<int, int> edge_sliver(testing::ImpactScene& s) {
+  for (int j = 0; j < s.mesh.ny; ++j)
+    for (int i = 0; i < s.mesh.nx; ++i)
+      if (s.vf(kSteel, i, j) > 0.0 && s.vf(kSteel, i, j) < 0.2) return {i, j};
+  return {-1, -1};
 }
 
 TEST(DiagnosticsProjectile, HalfDamagedSphereHasHalfItsMassDamaged) {
@@ -52,13 +62,7 @@ TEST(DiagnosticsProjectile, DamagedTraceBelowThePresenceThresholdIsNotFailure) {
   auto s = sphere_scene();
   const Mesh& m = s.mesh;
   // Damage one edge cell holding a sliver of steel (fraction < 0.2 < the 0.5 threshold).
-  int ie = -1, je = -1;
-  for (int j = 0; j < m.ny && ie < 0; ++j)
-    for (int i = 0; i < m.nx; ++i)
-      if (s.vf(kSteel, i, j) > 0.0 && s.vf(kSteel, i, j) < 0.2) {
-        ie = i, je = j;
-        break;
-      }
+  const auto [ie, je] = edge_sliver(s);
   ASSERT_GE(ie, 0);
   s.damage(kSteel, ie, je) = 1.0;
   auto c = diagnostics::projectile_condition(m, s.state, s.controls);
@@ -79,13 +83,7 @@ TEST(DiagnosticsProjectile, PeaksCountOnlyWhereTheProjectileIsPresent) {
   steel.eps_p[m.cell(testing::column_at(m, 0.05e-3), testing::row_at(m, 0.25e-3))] = 0.7;
   steel.eps_rate[m.cell(testing::column_at(m, 0.1e-3), testing::row_at(m, 0.15e-3))] = 2e6;
   // A cell on the edge with a sliver of steel carries larger values: not counted.
-  int ie = -1, je = -1;
-  for (int j = 0; j < m.ny && ie < 0; ++j)
-    for (int i = 0; i < m.nx; ++i)
-      if (s.vf(kSteel, i, j) > 0.0 && s.vf(kSteel, i, j) < 0.2) {
-        ie = i, je = j;
-        break;
-      }
+  const auto [ie, je] = edge_sliver(s);
   ASSERT_GE(ie, 0);
   steel.eps_p[m.cell(ie, je)] = 5.0;
   steel.eps_rate[m.cell(ie, je)] = 9e7;
