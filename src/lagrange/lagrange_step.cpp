@@ -119,7 +119,9 @@ void lagrange_predict(const std::vector<Material>& materials, const Mesh& m, con
       const VolumeChange dv = cell_volume_change(m, ws, i, j);
       const double dV = dv.total();
       auto p_n = [&](std::size_t k) { return s.mat[k].p[c]; };
-      share_volume(cs, s, c, nmat, V, dV, hoop_stretch(m, s.u, s.u, i, j, dt_half), dvm, p_n);
+      // The hoop stretch matters only with void in the cell (rule 2): skip it elsewhere.
+      const double stretch = cs.has_void ? hoop_stretch(m, s.u, s.u, i, j, dt_half) : 0.0;
+      share_volume(cs, s, c, nmat, V, dV, stretch, dvm, p_n);
       const double p_cell = driving_pressure(s, c, nmat, p_n);
       share_work(cs, s, c, nmat, V, p_cell * dV, ws.q_x[c] * dv.x + ws.q_y[c] * dv.y, dvm, p_n, dE);
       for (std::size_t k = 1; k < nmat; ++k) {
@@ -229,7 +231,8 @@ void lagrange_correct(const std::vector<Material>& materials, const Mesh& m, boo
       ws.vol_pre[c] = VL;
       const CellShare cs = cell_share(s, c, nmat);
       auto p_h = [&](std::size_t k) { return ws.mat[k].p_half[c]; };
-      share_volume(cs, s, c, nmat, V, dV, hoop_stretch(m, s.u, ws.u1, i, j, dt), dvm, p_h);
+      const double stretch = cs.has_void ? hoop_stretch(m, s.u, ws.u1, i, j, dt) : 0.0;
+      share_volume(cs, s, c, nmat, V, dV, stretch, dvm, p_h);
       if (!cs.empty) {
         // The work the cell did on the nodes, with the same weights the forces had.
         const double wx = work_x[m.node(i + 1, j)] - work_x[m.node(i, j)];
