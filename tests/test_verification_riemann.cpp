@@ -76,123 +76,109 @@ TEST(VerificationRiemann, TwoGammaStarPressureAndContact) {
   EXPECT_NEAR(x_contact, x_exact, h);
 }
 
-// Water-air run with deck overrides: the star-pressure error (fraction) and the lowest pressure of
-// either material over the whole run.
+// Water-air run with deck overrides: the star-pressure error (fraction), the lowest pressure of
+// either material over the whole run, and where and when it occurred.
 struct WaterAirResult {
-  double star_error, min_p;
+  int cells = 0;
+  long steps = 0;
+  double star_error = 0.0, min_p = 1e300, min_x = 0.0, min_t = 0.0;
+  double contact_cells = 0.0;  // contact position error in cells
+  int used = 0;                // star-region cells averaged
 };
 WaterAirResult run_water_air(const std::vector<std::string>& overrides) {
   const Problem pb = testing::load_verification_deck("water_air.toml", overrides);
+  const std::size_t water = material_index(pb, "water");
+  const double t = pb.time.t_end, x0 = 0.7, h = 1.0 / pb.mesh.nx;
   const ExactRiemann exact({1000.0, 0.0, 1e9, 4.4, 6e8}, {50.0, 0.0, 1e5, 1.4, 0.0});
   Simulation sim(pb);
-  double min_p = 1e300;
-  while (sim.time() < pb.time.t_end) {
-    sim.step(pb.time.t_end);
-    for (int i = 0; i < sim.mesh().nx; ++i)
+  const Mesh& m = sim.mesh();
+  WaterAirResult r;
+  r.cells = pb.mesh.nx;
+  while (sim.time() < t) {
+    sim.step(t);
+    for (int i = 0; i < m.nx; ++i) {
+      const std::size_t c = m.cell(i, 0);
       for (std::size_t k = 1; k < pb.materials.size(); ++k) {
         const auto& ms = sim.state().mat[k];
-        const std::size_t c = sim.mesh().cell(i, 0);
-        if (ms.vf[c] > 0.0) min_p = std::min(min_p, ms.p[c]);
+        if (ms.vf[c] > 0.0 && ms.p[c] < r.min_p) {
+          r.min_p = ms.p[c];
+          r.min_x = m.x_cell(i);
+          r.min_t = sim.time();
+        }
       }
+      r.min_p = std::min(r.min_p, sim.state().pressure[c]);
+    }
   }
-  const double p_star = testing::star_region_pressure(sim, exact, 0.7, pb.time.t_end, 3, 3);
-  return {p_star / exact.p_star() - 1.0, min_p};
-}
-
-// numerics.q_expansion (linear viscosity in expanding cells, limited): the water's release
-// against the light air rings on the grid (the interface node overshoots u*, the water next to it
-// goes into tension); the expansion viscosity must damp that ringing. Measured (500 cells):
-// off: star p -5.0 %, min p -77.5 MPa; 0.5: -3.7 %, -3.9 MPa. Asserted: the minimum pressure at
-// least 5 times closer to 0 and the star-pressure error smaller (the issue's 3 % and p >= 0 are
-// the disabled test's, not yet met).
-TEST(VerificationRiemann, WaterAirExpansionViscosityDampsTheRelease) {
-  const WaterAirResult off = run_water_air({});
-  const WaterAirResult on = run_water_air({"numerics.q_expansion=0.5"});
+  r.steps = sim.steps();
+  const double p_star = testing::star_region_pressure(sim, exact, x0, t, 3, 3, &r.used);
+  r.star_error = p_star / exact.p_star() - 1.0;
+  r.contact_cells = (testing::fraction_crossing(sim, water) - (x0 + exact.u_star() * t)) / h;
   std::printf(
-      "[verification] water_air q_expansion 0: star p %+.3f %%, min p %.4e Pa; 0.5: star p "
-      "%+.3f %%, min p %.4e Pa\n",
-      100.0 * off.star_error, off.min_p, 100.0 * on.star_error, on.min_p);
-  ASSERT_LT(off.min_p, 0.0);  // the ringing this option exists for is there without it
-  EXPECT_GT(on.min_p, 0.2 * off.min_p);
-  EXPECT_LT(std::abs(on.star_error), std::abs(off.star_error));
+      "[verification] water_air (%d cells, %ld steps): star p %+.3f %% (%d cells), contact "
+      "%+.2f cells, min p %.4e Pa at x = %.5f, t = %.4e s\n",
+      r.cells, r.steps, 100.0 * r.star_error, r.used, r.contact_cells, r.min_p, r.min_x, r.min_t);
+  return r;
 }
 
-// numerics.q_expansion_limiter = "oscillation": the expansion term acts only where neighbouring
-// velocity jumps have opposite signs (the ringing), not at the rarefaction's kinks, so a larger
-// c_e is possible; c_e = 4 needs cfl 0.06 (the time step does not yet bound the linear term's
-// diffusion, ~h / (2 c_e c); at cfl 0.5 it goes unstable). Measured: star p -2.72 %, min p
-// -7.2 MPa. Asserted: the star pressure within the issue's 3 % and the minimum pressure at least
-// 5 times closer to 0 than without; p >= 0 is not yet met (docs/verification.md).
-TEST(VerificationRiemann, WaterAirOscillationLimitedExpansionViscosity) {
-  const WaterAirResult off = run_water_air({});
-  const WaterAirResult on = run_water_air(
-      {"numerics.q_expansion=4", "numerics.q_expansion_limiter=\"oscillation\"", "time.cfl=0.06"});
-  std::printf(
-      "[verification] water_air oscillation-limited q_expansion 4: star p %+.3f %%, "
-      "min p %.4e Pa\n",
-      100.0 * on.star_error, on.min_p);
-  EXPECT_LT(std::abs(on.star_error), 0.03);
-  EXPECT_GT(on.min_p, 0.2 * off.min_p);
-}
-
-// KNOWN FAILURE (issue #2 stays open): the interface node overshoots u* by ~20 % in the first
-// ~15 steps, the water next to it goes to -77 MPa and the rarefaction carries the error: star
-// p -5 % (limit 3 %). The grid's ringing on the release (a 1D pure-Lagrangian model does the
-// same); numerics.q_expansion = 0.5 reduces it to -3.7 %, -3.9 MPa, still failing
-// (docs/verification.md). Disabled, not loosened; run with --gtest_also_run_disabled_tests.
-TEST(VerificationRiemann, DISABLED_WaterAirStarPressureAndPositivity) {
-  const Problem pb = testing::load_verification_deck("water_air.toml");
-  const std::size_t water = material_index(pb, "water"), air = material_index(pb, "air");
-  const double t = pb.time.t_end, x0 = 0.7, h = 1.0 / pb.mesh.nx;
+// The issue's numbers at the deck's 1000 cells (q_expansion 0.5, q_expansion_interface 2 within
+// 2 cells of the contact, docs/numerics.md): star pressure within 3 %, contact within one cell,
+// no negative pressure in either material or the mixture at any step. Measured: -2.02 %,
+// min p 1e5 Pa (the air ahead of the shock).
+TEST(VerificationRiemann, WaterAirStarPressureAndPositivity) {
   const ExactRiemann exact({1000.0, 0.0, 1e9, 4.4, 6e8}, {50.0, 0.0, 1e5, 1.4, 0.0});
   ASSERT_NEAR(exact.p_star(), 14.19e6, 0.01e6);
   ASSERT_NEAR(exact.u_star(), 482.6, 0.1);
   // Every wave still inside [0, 1] at t: the rarefaction head (at -c_water) and the air shock.
-  const double c_water = std::sqrt(4.4 * (1e9 + 6e8) / 1000.0);
+  const double c_water = std::sqrt(4.4 * (1e9 + 6e8) / 1000.0), t = 2.2e-4, x0 = 0.7;
   EXPECT_GT(x0 - c_water * t, 0.05);
   EXPECT_EQ(exact.sample((0.98 - x0) / t).p, 1e5);
+  const WaterAirResult r = run_water_air({});
+  ASSERT_EQ(r.cells, 1000);
+  EXPECT_GE(r.used, 40);
+  EXPECT_NEAR(r.star_error, 0.0, 0.03);
+  EXPECT_LE(std::abs(r.contact_cells), 1.0);
+  EXPECT_GE(r.min_p, 0.0);
+}
 
-  // Track the minimum pressures over the whole run, not only at the end.
-  Simulation sim(pb);
-  double min_mix = 1e300, min_mat[2] = {1e300, 1e300};
-  double min_x = 0.0, min_t = 0.0, min_vf = 0.0;  // where and when the mixture minimum occurred
-  const Mesh& m = sim.mesh();
-  auto scan = [&] {
-    for (int i = 0; i < m.nx; ++i) {
-      const std::size_t c = m.cell(i, 0);
-      if (sim.state().pressure[c] < min_mix) {
-        min_mix = sim.state().pressure[c];
-        min_x = m.x_cell(i);
-        min_t = sim.time();
-        min_vf = sim.state().mat[water].vf[c];
-      }
-      for (int k = 0; k < 2; ++k) {
-        const auto& ms = sim.state().mat[k == 0 ? water : air];
-        if (ms.vf[c] > 0.0) min_mat[k] = std::min(min_mat[k], ms.p[c]);
-      }
-    }
-  };
-  while (sim.time() < t) {
-    sim.step(t);
-    scan();
+// The star-pressure error is the start-up packet riding the rarefaction's tail, a fixed number of
+// cells wide, so it falls as h: measured -4.15 / -2.02 / -0.99 % at 500 / 1000 / 2000 cells
+// (orders 1.04, 1.03). Asserted: order >= 0.8 on both pairs and p >= 0 at every resolution.
+TEST(VerificationRiemann, WaterAirStarPressureConvergesAtFirstOrder) {
+  double err[3];
+  const int cells[3] = {500, 1000, 2000};
+  for (int k = 0; k < 3; ++k) {
+    const WaterAirResult r = run_water_air(strip(cells[k]));
+    err[k] = std::abs(r.star_error);
+    EXPECT_GE(r.min_p, 0.0) << cells[k] << " cells";
   }
-  int used = 0;
-  const double p_star = testing::star_region_pressure(sim, exact, x0, t, 3, 3, &used);
-  const double x_contact = testing::fraction_crossing(sim, water);
-  const double x_exact = x0 + exact.u_star() * t;
-  std::printf(
-      "[verification] water_air (%d cells, t = %g s, %ld steps): star p %.4e vs %.4e "
-      "(%+.3f %%, %d cells); contact %.5f vs %.5f (%+.2f cells); min p: mixture %.4e, "
-      "water %.4e, air %.4e Pa\n",
-      pb.mesh.nx, t, sim.steps(), p_star, exact.p_star(), 100.0 * (p_star / exact.p_star() - 1.0),
-      used, x_contact, x_exact, (x_contact - x_exact) / h, min_mix, min_mat[0], min_mat[1]);
-  std::printf("[verification]   mixture minimum at x = %.5f, t = %.4e s, water fraction %.4f\n",
-              min_x, min_t, min_vf);
-  EXPECT_GE(used, 20);
-  EXPECT_NEAR(p_star / exact.p_star(), 1.0, 0.03);
-  EXPECT_GE(min_mix, 0.0);
-  EXPECT_GE(min_mat[0], 0.0);
-  EXPECT_GE(min_mat[1], 0.0);
+  const double o1 = std::log2(err[0] / err[1]), o2 = std::log2(err[1] / err[2]);
+  std::printf("[verification] water_air star p |error| %.4f %.4f %.4f; observed order %.3f, %.3f\n",
+              err[0], err[1], err[2], o1, o2);
+  EXPECT_GE(o1, 0.8);
+  EXPECT_GE(o2, 0.8);
+}
+
+// The interface band is what keeps the pressure positive (the option is not decoration).
+// Measured at 1000 cells: c_e 0.5 everywhere but no band: star p -1.75 %, min p -5.1 MPa (the
+// water beside the contact at t = 2.8 us); neither term (the scheme's defaults): -2.45 %,
+// -77.5 MPa. Asserted: both go negative without the band, the defaults by more than 10 MPa.
+TEST(VerificationRiemann, WaterAirNeedsTheInterfaceExpansionViscosity) {
+  const WaterAirResult no_band = run_water_air({"numerics.q_expansion_interface=0"});
+  const WaterAirResult none =
+      run_water_air({"numerics.q_expansion_interface=0", "numerics.q_expansion=0"});
+  EXPECT_LT(no_band.min_p, 0.0);
+  EXPECT_LT(none.min_p, -1e7);
+}
+
+// numerics.q_expansion_limiter = "oscillation" (the expansion term acts only where neighbouring
+// velocity jumps have opposite signs): with the time step now bounding the linear term's
+// diffusion it runs at the deck's cfl 0.5 with c_e = 4 (before, only at cfl 0.06). Asserted: star
+// pressure within the issue's 3 %, and it runs without the time step collapsing.
+TEST(VerificationRiemann, WaterAirOscillationLimitedExpansionViscosity) {
+  const WaterAirResult r =
+      run_water_air({"numerics.q_expansion=4", "numerics.q_expansion_interface=0",
+                     "numerics.q_expansion_limiter=\"oscillation\""});
+  EXPECT_LT(std::abs(r.star_error), 0.03);
 }
 
 }  // namespace

@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "lagrange/eos_update.hpp"
+#include "lagrange/interface_band.hpp"
 #include "lagrange/timestep.hpp"
 #include "lagrange/viscosity.hpp"
 #include "state/boundary.hpp"
@@ -144,8 +145,11 @@ void Simulation::check_state() const {
 
 double Simulation::step(double t_stop) {
   const TimeControls& tc = problem_.time;
+  if (problem_.numerics.q_expansion_interface > 0.0)
+    mark_interface_band(problem_.mesh, state_, problem_.numerics.q_expansion_interface_cells,
+                        ws_.interface_band, ws_.band_dominant, ws_.band_scratch);
   compute_viscosity(problem_.mesh, state_, problem_.numerics, ws_);
-  const TimestepLimit lim = stable_timestep(problem_.mesh, state_, ws_);
+  const TimestepLimit lim = stable_timestep(problem_.mesh, state_, ws_, problem_.numerics);
   double dt = tc.cfl * lim.dt;
   if (state_.step == 0 || dt_ <= 0.0) {
     if (tc.dt_initial > 0.0)

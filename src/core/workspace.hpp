@@ -35,6 +35,10 @@ struct Workspace {
   std::vector<double> vol_pre;         // cell volume at the start of a remap sweep
   std::vector<double> cell_mass_post;  // momentum remap: total cell mass after the sweep
   std::vector<signed char> pure;       // remap: index of the only material in the cell, -1 mixed
+  // numerics.q_expansion_interface: 1 in the band near material interfaces, and its work arrays
+  // (sized on first use; empty when the option is off).
+  std::vector<std::uint8_t> interface_band, band_scratch;
+  std::vector<signed char> band_dominant;
   // Solids: the cell's volume-fraction-average deviator (drives the nodes) when any material
   // has strength.
   bool has_strength = false;

@@ -5,10 +5,14 @@
 #include <limits>
 
 #include "lagrange/cell_kinematics.hpp"
+#include "lagrange/viscosity.hpp"
 
 namespace crater {
 
-TimestepLimit stable_timestep(const Mesh& m, const State& s, const Workspace& ws) {
+TimestepLimit stable_timestep(const Mesh& m, const State& s, const Workspace& ws,
+                              const Numerics& num) {
+  const bool expansion = num.expansion_viscosity();
+  const bool band = num.q_expansion_interface > 0.0;
   double best = std::numeric_limits<double>::max();
   long where = -1;
 #pragma omp parallel
@@ -24,7 +28,11 @@ TimestepLimit stable_timestep(const Mesh& m, const State& s, const Workspace& ws
         // |q|: the expansion viscosity is a tension, and its diffusive limit counts the same.
         const double c2 = s.soundspeed[c] * s.soundspeed[c] +
                           2.0 * (std::abs(ws.q_x[c]) + std::abs(ws.q_y[c])) / rho;
-        const double ce = std::sqrt(c2);
+        double ce = std::sqrt(c2);
+        if (expansion) {
+          const double a = expansion_coefficient(num, ws, c, band) * s.soundspeed[c];
+          ce = a + std::sqrt(a * a + c2);
+        }
         double umax = 0.0, vmax = 0.0;
         for (const std::size_t n :
              {m.node(i, j), m.node(i + 1, j), m.node(i, j + 1), m.node(i + 1, j + 1)}) {

@@ -29,7 +29,9 @@ double oscillation_limiter(double g_left, double g, double g_right) {
 void compute_viscosity(const Mesh& m, const State& s, const Numerics& num, Workspace& ws) {
   const auto& u = s.u;
   const auto& v = s.v;
-  const double cq = num.q_quadratic, cl = num.q_linear, ce = num.q_expansion;
+  const double cq = num.q_quadratic, cl = num.q_linear;
+  const bool expansion = num.expansion_viscosity();
+  const bool band = num.q_expansion_interface > 0.0;
   const bool oscillation = num.q_expansion_limiter == ExpansionLimiter::oscillation;
   // psi of the compressive term (monotonic), or of the expansion term (monotonic or oscillation).
   auto cell_limiter = [&](double jump, double g_left, double g, double g_right) {
@@ -47,6 +49,7 @@ void compute_viscosity(const Mesh& m, const State& s, const Numerics& num, Works
       const double rho = s.density[c];
       if (rho <= 0.0) continue;
       const double cs = s.soundspeed[c];
+      const double ce = expansion_coefficient(num, ws, c, band);
       // Per unit rho (1 - psi): compression c_q du^2 + c_l c |du|; expansion -c_e c du (tension).
       auto viscous_pressure = [&](double jump) {
         return jump < 0.0 ? cq * jump * jump - cl * cs * jump : -ce * cs * jump;
@@ -56,7 +59,7 @@ void compute_viscosity(const Mesh& m, const State& s, const Numerics& num, Works
       const double flux_x =
           m.area_x[m.node(i + 1, j)] * 0.5 * (u[m.node(i + 1, j)] + u[m.node(i + 1, j + 1)]) -
           m.area_x[m.node(i, j)] * 0.5 * (u[m.node(i, j)] + u[m.node(i, j + 1)]);
-      if ((ux < 0.0 && flux_x < 0.0) || (ce > 0.0 && ux > 0.0 && flux_x > 0.0)) {
+      if ((ux < 0.0 && flux_x < 0.0) || (expansion && ux > 0.0 && flux_x > 0.0)) {
         const double psi = cell_limiter(ux, du(i - 1, j) / m.width_x(i - 1), ux / m.width_x(i),
                                         du(i + 1, j) / m.width_x(i + 1));
         ws.q_x[c] = rho * (1.0 - psi) * viscous_pressure(ux);
@@ -65,7 +68,7 @@ void compute_viscosity(const Mesh& m, const State& s, const Numerics& num, Works
       const double flux_y =
           m.area_y[m.node(i, j + 1)] * 0.5 * (v[m.node(i, j + 1)] + v[m.node(i + 1, j + 1)]) -
           m.area_y[m.node(i, j)] * 0.5 * (v[m.node(i, j)] + v[m.node(i + 1, j)]);
-      if ((vy < 0.0 && flux_y < 0.0) || (ce > 0.0 && vy > 0.0 && flux_y > 0.0)) {
+      if ((vy < 0.0 && flux_y < 0.0) || (expansion && vy > 0.0 && flux_y > 0.0)) {
         const double psi = cell_limiter(vy, dv(i, j - 1) / m.width_y(j - 1), vy / m.width_y(j),
                                         dv(i, j + 1) / m.width_y(j + 1));
         ws.q_y[c] = rho * (1.0 - psi) * viscous_pressure(vy);

@@ -13,10 +13,20 @@
 //   psi_x = clamp(1 + min(r_l, r_r), 0, 1):
 // 1 unless a neighbour's jump has the opposite sign (0 for odd-even ringing), so the kinks at a
 // rarefaction's head and tail (r = 0) are not smeared.
+// With numerics.q_expansion_interface > 0 the cells within q_expansion_interface_cells of a
+// material interface take that coefficient instead (lagrange/interface_band.hpp); the band must
+// be marked before this is called.
 #include "core/workspace.hpp"
 #include "setup/problem.hpp"
 
 namespace crater {
+
+// The expansion coefficient c_e of cell c: numerics.q_expansion_interface inside the interface
+// band (when that option is on, `band`), numerics.q_expansion elsewhere.
+[[nodiscard]] inline double expansion_coefficient(const Numerics& num, const Workspace& ws,
+                                                  std::size_t c, bool band) {
+  return band && ws.interface_band[c] ? num.q_expansion_interface : num.q_expansion;
+}
 
 void compute_viscosity(const Mesh& mesh, const State& s, const Numerics& num, Workspace& ws);
 

@@ -195,6 +195,10 @@ void read_numerics(TableReader r, Numerics& n) {
                {"monotonic", "oscillation"});
   n.q_expansion_limiter =
       exp_limiter == "oscillation" ? ExpansionLimiter::oscillation : ExpansionLimiter::monotonic;
+  n.q_expansion_interface =
+      r.number("q_expansion_interface", n.q_expansion_interface, Range::closed(0.0, 5.0));
+  n.q_expansion_interface_cells = static_cast<int>(
+      r.integer("q_expansion_interface_cells", n.q_expansion_interface_cells, 1, 8));
   n.vf_min = r.number("vf_min", n.vf_min, Range::closed(0.0, 0.1));
   n.pressure_relaxation = r.boolean("pressure_relaxation", n.pressure_relaxation);
   n.kinetic_energy_fix = r.boolean("kinetic_energy_fix", n.kinetic_energy_fix);

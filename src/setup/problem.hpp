@@ -70,6 +70,13 @@ struct Numerics {
   // Limiter of the expansion term: the compressive one (monotonic: acts at every kink) or one
   // that acts only where the velocity jumps oscillate cell to cell (lagrange/viscosity.hpp).
   ExpansionLimiter q_expansion_limiter = ExpansionLimiter::monotonic;
+  // The expansion coefficient in the band of cells within q_expansion_interface_cells of a
+  // material interface (lagrange/interface_band.hpp); 0 = the band takes q_expansion too.
+  double q_expansion_interface = 0.0;
+  int q_expansion_interface_cells = 2;
+  [[nodiscard]] bool expansion_viscosity() const {
+    return q_expansion > 0.0 || q_expansion_interface > 0.0;
+  }
   // Fractions below this are cleaned conservatively (mass and energy kept; the sliver's
   // volume changes material, so keep it small: 1e-9 keeps material volumes to ~1e-12).
   double vf_min = 1e-9;
