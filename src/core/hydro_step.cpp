@@ -17,6 +17,7 @@
 #include "lagrange/heat_conduction.hpp"
 #include "lagrange/lagrange_step.hpp"
 #include "lagrange/pressure_relaxation.hpp"
+#include "lagrange/strain_partition.hpp"
 #include "lagrange/stress_update.hpp"
 #include "lagrange/viscosity.hpp"
 #include "remap/cleanup.hpp"
@@ -38,7 +39,10 @@ void Simulation::hydro_step(double dt) {
   fill_cell_ghosts(m, bc, ws_.p_force);
   fill_cell_ghosts(m, bc, ws_.q_x);
   fill_cell_ghosts(m, bc, ws_.q_y);
-  if (ws_.has_strength) cell_deviators(problem_, s, ws_, dt);
+  if (ws_.has_strength) {
+    compute_strain_shares(problem_, s, ws_);
+    cell_deviators(problem_, s, ws_, dt);
+  }
   accelerate(m, bc, s, dt, area_weighted, ws_);
   compute_face_fluxes(m, dt, s.u, s.v, ws_.u1, ws_.v1, ws_);
   compute_work_fluxes(m, dt, s.u, s.v, ws_.u1, ws_.v1, area_weighted, ws_);

@@ -42,6 +42,7 @@ struct Workspace {
   // Solids: the cell's volume-fraction-average deviator (drives the nodes) when any material
   // has strength.
   bool has_strength = false;
+  bool strain_partition = false;  // numerics.mixed_strain = "compliance" (this step's shares)
   std::vector<double> dev_xx, dev_yy, dev_xy;
 
   // Per material, cell-sized: the half-step state of the predictor. Per material, node-sized:
@@ -52,6 +53,8 @@ struct Workspace {
     std::vector<double> f_sxx, f_syy, f_sxy, f_eps, f_dmg, f_rhoi;
     // Solids: the half-step deviator (predictor) that drives the nodes and does the work.
     std::vector<double> sxx_half, syy_half, sxy_half;
+    // Solids: the share of the cell's deviatoric strain rate (lagrange/strain_partition.hpp).
+    std::vector<double> strain_share;
   };
   std::vector<PerMaterial> mat;
 
@@ -77,6 +80,7 @@ struct Workspace {
       for (auto* a : {&m.f_sxx, &m.f_syy, &m.f_sxy, &m.f_eps, &m.f_dmg, &m.f_rhoi})
         a->assign(nn, 0.0);
       for (auto* a : {&m.sxx_half, &m.syy_half, &m.sxy_half}) a->assign(nc, 0.0);
+      m.strain_share.assign(nc, 1.0);
     }
     if (has_strength)
       for (auto* a : {&dev_xx, &dev_yy, &dev_xy}) a->assign(nc, 0.0);

@@ -14,6 +14,7 @@ namespace {
 // whose own strain rates are seen at its first step).
 struct PeakTracker {
   double max_strain_rate = 0.0;
+  double max_tension = 0.0;
 };
 
 }  // namespace
@@ -27,6 +28,9 @@ bool attach_impact_diagnostics(const Problem& problem, RunOptions& opts) {
     const double rate =
         projectile_max_strain_rate(sim.mesh(), sim.state(), sim.problem().diagnostics);
     peak->max_strain_rate = std::fmax(peak->max_strain_rate, rate);
+    peak->max_tension =
+        std::fmax(peak->max_tension,
+                  projectile_max_tension(sim.mesh(), sim.state(), sim.problem().diagnostics));
   };
   const std::size_t earlier_columns = opts.history_columns.size();
   HistoryHook earlier_values = std::move(opts.history_values);
@@ -44,6 +48,9 @@ bool attach_impact_diagnostics(const Problem& problem, RunOptions& opts) {
     const ImpactDiagnosticsControls& d = sim.problem().diagnostics;
     const ImpactReport r = impact_report(sim.mesh(), sim.state(), d);
     insert_summary_keys(r, d, peak->max_strain_rate, out);
+    out.insert_or_assign(
+        "projectile_max_tension_pa",
+        std::fmax(peak->max_tension, projectile_max_tension(sim.mesh(), sim.state(), d)));
     write_crater_profile_csv(outdir / "crater_profile.csv", r.profile);
     write_outline_csv(outdir / "projectile_outline.csv", r.outline);
   });

@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "diagnostics/material_classes.hpp"
+#include "materials/strength/radial_return.hpp"
 
 namespace crater::diagnostics {
 
@@ -38,6 +39,12 @@ double projectile_max_strain_rate(const Mesh& m, const State& s,
                                   const ImpactDiagnosticsControls& d) {
   return max_over_present(m, s, d,
                           [](const MaterialState& ms, std::size_t c) { return ms.eps_rate[c]; });
+}
+
+double projectile_max_tension(const Mesh& m, const State& s, const ImpactDiagnosticsControls& d) {
+  return max_over_present(m, s, d, [](const MaterialState& ms, std::size_t c) {
+    return strength::first_principal_stress({ms.sxx[c], ms.syy[c], ms.sxy[c]}, ms.p[c]);
+  });
 }
 
 double projectile_velocity_z(const Mesh& m, const State& s, const ImpactDiagnosticsControls& d) {

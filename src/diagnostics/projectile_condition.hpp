@@ -24,6 +24,12 @@ struct ProjectileCondition {
 [[nodiscard]] double projectile_max_strain_rate(const Mesh& m, const State& s,
                                                 const ImpactDiagnosticsControls& d);
 
+// Largest first principal stress (tension positive, Pa) of projectile material where the
+// projectile is present, 0 when none is in tension: how close the projectile comes to its spall
+// strength (the damage criterion); no allocation (called every step).
+[[nodiscard]] double projectile_max_tension(const Mesh& m, const State& s,
+                                            const ImpactDiagnosticsControls& d);
+
 // Mass-averaged y (z) velocity of the projectile material (NaN without projectile mass);
 // no allocation (history rows).
 [[nodiscard]] double projectile_velocity_z(const Mesh& m, const State& s,

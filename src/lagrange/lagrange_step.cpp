@@ -7,6 +7,7 @@
 #include "lagrange/cell_kinematics.hpp"
 #include "lagrange/deviatoric.hpp"
 #include "lagrange/eos_update.hpp"
+#include "lagrange/strain_partition.hpp"
 #include "lagrange/volume_share.hpp"
 
 namespace crater {
@@ -250,13 +251,22 @@ void lagrange_correct(const std::vector<Material>& materials, const Mesh& m, boo
             ub[a][b] = 0.5 * (s.u[n] + ws.u1[n]);
             vb[a][b] = 0.5 * (s.v[n] + ws.v1[n]);
           }
+        std::array<double, kMaxMaterials> work{};  // phi_k S_k : D' dt of each solid
+        double total = 0.0, shared_total = 0.0;
         for (std::size_t k = 1; k < nmat; ++k) {
           const MaterialState& ms = s.mat[k];
           if (!ms.has_strength() || ms.vf[c] <= 0.0) continue;
           const auto& w = ws.mat[k];
           const Deviator dev{w.sxx_half[c], w.syy_half[c], w.sxy_half[c]};
-          dE[k] -= ms.vf[c] * dt * deviatoric_power(dev, g, ub, vb);
+          work[k] = ms.vf[c] * dt * deviatoric_power(dev, g, ub, vb);
+          total += work[k];
+          shared_total += strain_share(ws, k, c) * work[k];
         }
+        // Mixed-strain partition: each solid's work with its own strain rate, rescaled so the
+        // total is the nodes' (kept unscaled when the shares would flip or blow up its sign).
+        const bool rescale = ws.strain_partition && total * shared_total > 0.0;
+        for (std::size_t k = 1; k < nmat; ++k)
+          dE[k] -= rescale ? total * strain_share(ws, k, c) * work[k] / shared_total : work[k];
       }
       for (std::size_t k = 0; k < nmat; ++k) {
         MaterialState& ms = s.mat[k];

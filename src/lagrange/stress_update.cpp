@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "lagrange/material_response.hpp"
+#include "lagrange/strain_partition.hpp"
 #include "materials/strength/radial_return.hpp"
 #include "state/boundary.hpp"
 
@@ -43,6 +44,16 @@ inline strength::ReturnResult trial_and_return(double G, double Y, const Kinemat
   return strength::radial_return(dev, {k.dxx * dt, k.dyy * dt, k.dzz * dt, k.dxy * dt}, G, Y);
 }
 
+// The kinematics solid k feels: the cell's deviatoric rate scaled by its share f (spin unchanged).
+inline Kinematics shared(Kinematics k, double f) {
+  k.dxx *= f;
+  k.dyy *= f;
+  k.dzz *= f;
+  k.dxy *= f;
+  k.rate *= f;
+  return k;
+}
+
 template <class F>
 void for_solid_cells(const Problem& pb, State& s, F&& body) {
   const Mesh& m = pb.mesh;
@@ -70,7 +81,7 @@ void update_stresses(const Problem& pb, State& s, const Workspace& ws, double dt
         u[a][b] = 0.5 * (s.u[n] + ws.u1[n]);
         v[a][b] = 0.5 * (s.v[n] + ws.v1[n]);
       }
-    const Kinematics kin = kinematics(m, i, j, u, v);
+    const Kinematics kin = shared(kinematics(m, i, j, u, v), strain_share(ws, k, c));
     const Moduli md = material_moduli(mat, ms, c, kin.rate);
     strength::StressDeviator dev{ms.sxx[c], ms.syy[c], ms.sxy[c]};
     ms.eps_p[c] += trial_and_return(md.G, md.Y, kin, dt, dev).deps_p;
@@ -100,7 +111,7 @@ void cell_deviators(const Problem& pb, State& s, Workspace& ws, double dt) {
         u[a][b] = s.u[m.node(i + a, j + b)];
         v[a][b] = s.v[m.node(i + a, j + b)];
       }
-    const Kinematics kin = kinematics(m, i, j, u, v);
+    const Kinematics kin = shared(kinematics(m, i, j, u, v), strain_share(ws, k, c));
     const Moduli md = material_moduli(mat, ms, c, kin.rate);
     strength::StressDeviator dev{ms.sxx[c], ms.syy[c], ms.sxy[c]};
     trial_and_return(md.G, md.Y, kin, 0.5 * dt, dev);

@@ -61,6 +61,8 @@ struct TimeControls {
 };
 
 enum class ExpansionLimiter { monotonic, oscillation };
+// How the solids of a mixed cell share its deviatoric strain rate (lagrange/strain_partition.hpp).
+enum class MixedStrain { equal, compliance };
 
 struct Numerics {
   double q_quadratic = 2.0;  // coefficient of rho (L div u)^2
@@ -80,6 +82,7 @@ struct Numerics {
   // Fractions below this are cleaned conservatively (mass and energy kept; the sliver's
   // volume changes material, so keep it small: 1e-9 keeps material volumes to ~1e-12).
   double vf_min = 1e-9;
+  MixedStrain mixed_strain = MixedStrain::equal;
   bool pressure_relaxation = true;  // relax mixed-cell pressures toward equilibrium
   bool kinetic_energy_fix = true;   // put the KE the momentum remap dissipates into heat
   InterfaceMethod interface = InterfaceMethod::elvira;  // PLIC normal (remap/interface_normal.hpp)

@@ -1,0 +1,116 @@
+// lagrange/strain_partition: the compliance (iso-stress) share of a mixed cell's deviatoric
+// strain rate among its solids, against hand-derived values, and a whole run with it.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+
+#include "lagrange/strain_partition.hpp"
+#include "support/verification_support.hpp"
+
+namespace crater {
+namespace {
+
+struct Cell {
+  Problem pb;
+  State s;
+  Workspace ws;
+  std::size_t c = 0, steel = 0, graphite = 0;
+  explicit Cell(const std::string& mode)
+      : pb(testing::load_verification_deck("sphere_into_plate.toml",
+                                           {"numerics.mixed_strain=\"" + mode + "\""})) {
+    Simulation sim(pb);
+    s = sim.state();
+    std::vector<bool> solid;
+    for (const Material& m : pb.materials) solid.push_back(m.strength.has_value());
+    ws.allocate(pb.mesh, solid);
+    for (std::size_t k = 0; k < pb.materials.size(); ++k) {
+      if (pb.materials[k].name == "steel") steel = k;
+      if (pb.materials[k].name == "graphite") graphite = k;
+    }
+    c = pb.mesh.cell(10, 10);
+  }
+  // Fractions of void, steel, graphite in cell c; graphite at zero pressure (G_g(0) = 10 GPa,
+  // the deck's table), steel G = 80 GPa.
+  void fill(double f_void, double f_steel, double f_graphite) {
+    s.mat[0].vf[c] = f_void;
+    s.mat[steel].vf[c] = f_steel;
+    s.mat[graphite].vf[c] = f_graphite;
+    s.mat[graphite].p[c] = 0.0;
+    compute_strain_shares(pb, s, ws);
+  }
+};
+
+// Half steel, half graphite: f_k = (1/G_k) / sum(phi_j / G_j) = (1/80) / (0.5/80 + 0.5/10)
+// = 2/9 for steel and 16/9 for graphite; phi-weighted they add back to 1.
+TEST(StrainPartition, ComplianceSharesOfTwoSolids) {
+  Cell t("compliance");
+  t.fill(0.0, 0.5, 0.5);
+  ASSERT_TRUE(t.ws.strain_partition);
+  EXPECT_NEAR(strain_share(t.ws, t.steel, t.c), 2.0 / 9.0, 1e-12);
+  EXPECT_NEAR(strain_share(t.ws, t.graphite, t.c), 16.0 / 9.0, 1e-12);
+}
+
+// Void takes no share: with 20 % void the solids' shares are the same as without it, normalised
+// over the solids' 0.8 (0.4 * 2/9 + 0.4 * 16/9 = 0.8).
+TEST(StrainPartition, VoidTakesNoShare) {
+  Cell t("compliance");
+  t.fill(0.2, 0.4, 0.4);
+  EXPECT_NEAR(strain_share(t.ws, t.steel, t.c), 2.0 / 9.0, 1e-12);
+  EXPECT_NEAR(strain_share(t.ws, t.graphite, t.c), 16.0 / 9.0, 1e-12);
+}
+
+// One solid (steel with void) keeps the cell's whole rate; "equal" gives 1 everywhere.
+TEST(StrainPartition, OneSolidOrEqualModeTakesTheCellRate) {
+  Cell t("compliance");
+  t.fill(0.5, 0.5, 0.0);
+  EXPECT_DOUBLE_EQ(strain_share(t.ws, t.steel, t.c), 1.0);
+  Cell e("equal");
+  e.fill(0.0, 0.5, 0.5);
+  EXPECT_FALSE(e.ws.strain_partition);
+  EXPECT_DOUBLE_EQ(strain_share(e.ws, e.steel, e.c), 1.0);
+  EXPECT_DOUBLE_EQ(strain_share(e.ws, e.graphite, e.c), 1.0);
+}
+
+// The sphere into the plate with the compliance partition: energy conserved as tightly as with
+// "equal" (the work is shared, not changed), deviators on their yield surfaces, and the steel
+// strained less in its mixed cells than with equal strain rates. Measured (25 um, 0.3 us): max
+// steel eps_p 2.00 (equal) vs 0.91 (compliance), energy error 1.57e-8 both. Asserted: energy
+// error < 1e-6 (as the equal-mode smoke test) and the steel's peak strain below 3/4 of equal's.
+double max_steel_plastic_strain(const Simulation& sim, std::size_t steel) {
+  const Mesh& m = sim.mesh();
+  double e = 0.0;
+  for (int j = 0; j < m.ny; ++j)
+    for (int i = 0; i < m.nx; ++i) {
+      const std::size_t c = m.cell(i, j);
+      if (sim.state().mat[steel].vf[c] > 0.0) e = std::max(e, sim.state().mat[steel].eps_p[c]);
+    }
+  return e;
+}
+
+TEST(StrainPartition, SphereIntoPlateConservesEnergyAndStrainsTheSteelLess) {
+  double eps[2], energy_err[2];
+  const char* modes[2] = {"equal", "compliance"};
+  for (int k = 0; k < 2; ++k) {
+    const Problem p = testing::load_verification_deck(
+        "sphere_into_plate.toml", {std::string("numerics.mixed_strain=\"") + modes[k] + "\""});
+    std::size_t steel = 0;
+    for (std::size_t q = 0; q < p.materials.size(); ++q)
+      if (p.materials[q].name == "steel") steel = q;
+    Simulation sim(p);
+    const ConservedTotals t0 = sim.totals();
+    ASSERT_NO_THROW(sim.run_to(p.time.t_end, 20000));
+    const ConservedTotals t1 = sim.totals();
+    energy_err[k] = std::abs(t1.total_energy() - t0.total_energy()) / t0.total_energy();
+    eps[k] = max_steel_plastic_strain(sim, steel);
+  }
+  std::printf(
+      "[verification] sphere_into_plate mixed_strain equal / compliance: max steel eps_p %.4f / "
+      "%.4f, energy err %.2e / %.2e\n",
+      eps[0], eps[1], energy_err[0], energy_err[1]);
+  EXPECT_LT(energy_err[1], 1e-6);
+  EXPECT_LT(eps[1], 0.75 * eps[0]);
+}
+
+}  // namespace
+}  // namespace crater
