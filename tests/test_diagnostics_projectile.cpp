@@ -95,6 +95,26 @@ TEST(DiagnosticsProjectile, PeaksCountOnlyWhereTheProjectileIsPresent) {
   EXPECT_EQ(diagnostics::projectile_condition(m, s.state, s.controls).max_plastic_strain, 5.0);
 }
 
+// The largest first principal stress where the projectile is present: a cell with p = -1 GPa
+// and an axial deviator S_yy = 2 GPa (S_xx = -1 GPa, so S_zz = -1 GPa) has principal stresses
+// -p + S: 3 GPa axially and 0 in the other two directions, so 3 GPa; a sliver with more tension
+// does not count, a compressed cell never does.
+TEST(DiagnosticsProjectile, MaxTensionIsTheFirstPrincipalStressWherePresent) {
+  auto s = sphere_scene();
+  const Mesh& m = s.mesh;
+  auto& steel = s.state.mat[kSteel];
+  for (auto& p : steel.p) p = 5e9;  // compressed everywhere: no tension
+  EXPECT_EQ(diagnostics::projectile_max_tension(m, s.state, s.controls), 0.0);
+  const std::size_t c = m.cell(testing::column_at(m, 0.05e-3), testing::row_at(m, 0.2e-3));
+  steel.p[c] = -1e9;
+  steel.syy[c] = 2e9;
+  steel.sxx[c] = -1e9;
+  const auto [ie, je] = edge_sliver(s);
+  ASSERT_GE(ie, 0);
+  steel.p[m.cell(ie, je)] = -5e9;
+  EXPECT_NEAR(diagnostics::projectile_max_tension(m, s.state, s.controls), 3e9, 1.0);
+}
+
 TEST(DiagnosticsProjectile, VelocityIsTheMassAverage) {
   auto s = sphere_scene();
   const Mesh& m = s.mesh;
