@@ -77,7 +77,8 @@ TEST(DiagnosticsRun, SphereIntoPlateWritesEveryImpactOutput) {
   EXPECT_EQ(first_line(dir / "crater_profile.csv"), "r,depth");
   EXPECT_EQ(first_line(dir / "projectile_outline.csv"), "contour,r,z");
   EXPECT_EQ(first_line(dir / "history.csv"),
-            std::string(kStandardHistory) + ",projectile_tip_z,projectile_velocity_z");
+            std::string(kStandardHistory) +
+                ",projectile_tip_z,projectile_velocity_z,projectile_max_tension");
   if (!have_python()) GTEST_SKIP() << "python3 not available for the JSON checks";
   // Physical bounds: the sphere starts touching the surface at v0 and only slows down, so
   // neither its tip nor the target under it can be deeper than v0 t; the crater is no wider than

@@ -34,14 +34,16 @@ bool attach_impact_diagnostics(const Problem& problem, RunOptions& opts) {
   };
   const std::size_t earlier_columns = opts.history_columns.size();
   HistoryHook earlier_values = std::move(opts.history_values);
-  opts.history_columns.insert(opts.history_columns.end(),
-                              {"projectile_tip_z", "projectile_velocity_z"});
+  opts.history_columns.insert(
+      opts.history_columns.end(),
+      {"projectile_tip_z", "projectile_velocity_z", "projectile_max_tension"});
   opts.history_values = [earlier_values, earlier_columns](const Simulation& sim,
                                                           std::span<double> v) {
     if (earlier_values) earlier_values(sim, v.first(earlier_columns));
     const ImpactDiagnosticsControls& d = sim.problem().diagnostics;
     v[earlier_columns] = projectile_tip_z(sim.mesh(), sim.state(), d);
     v[earlier_columns + 1] = projectile_velocity_z(sim.mesh(), sim.state(), d);
+    v[earlier_columns + 2] = projectile_max_tension(sim.mesh(), sim.state(), d);
   };
   const std::filesystem::path outdir = opts.outdir;
   opts.summary_keys.push_back([peak, outdir](const Simulation& sim, toml::table& out) {
