@@ -78,7 +78,8 @@ TEST(DiagnosticsRun, SphereIntoPlateWritesEveryImpactOutput) {
   EXPECT_EQ(first_line(dir / "projectile_outline.csv"), "contour,r,z");
   EXPECT_EQ(first_line(dir / "history.csv"),
             std::string(kStandardHistory) +
-                ",projectile_tip_z,projectile_velocity_z,projectile_max_tension");
+                ",projectile_tip_z,projectile_velocity_z,projectile_max_tension,projectile_damaged_"
+                "mass_fraction");
   if (!have_python()) GTEST_SKIP() << "python3 not available for the JSON checks";
   // Physical bounds: the sphere starts touching the surface at v0 and only slows down, so
   // neither its tip nor the target under it can be deeper than v0 t; the crater is no wider than
@@ -94,7 +95,7 @@ assert abs(d['crater_diameter_over_dp'] - d['crater_diameter_m'] / dp) <= 1e-12 
 vp = math.pi * dp**3 / 6
 assert 0 < d['crater_volume_m3'] and abs(d['crater_volume_over_vp'] - d['crater_volume_m3'] / vp) <= 1e-12 * d['crater_volume_over_vp']
 assert 0 <= d['projectile_damaged_mass_fraction'] <= 1
-assert d['projectile_failed'] == (d['projectile_damaged_mass_fraction'] > 0)
+assert d['projectile_failed'] == (d['projectile_damaged_mass_fraction_peak'] > 0)
 assert d['projectile_max_plastic_strain'] > 0 and d['max_strain_rate'] > 0
 assert d['target_damage_radius_m'] >= 0 and d['target_damage_depth_m'] >= 0
 assert 0 < d['projectile_residual_height_m'] <= dp + h and 0 < d['projectile_residual_width_m'] <= 2e-3

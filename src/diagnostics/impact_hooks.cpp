@@ -15,6 +15,11 @@ namespace {
 struct PeakTracker {
   double max_strain_rate = 0.0;
   double max_tension = 0.0;
+  // Failure is an event: once damaged material was present the projectile has failed, even if
+  // the remap later mixes the damaged cells below the 0.5 threshold (docs/diagnostics.md).
+  bool failed = false;
+  double failed_time = NAN;
+  double damaged_peak = 0.0;
 };
 
 }  // namespace
@@ -31,12 +36,19 @@ bool attach_impact_diagnostics(const Problem& problem, RunOptions& opts) {
     peak->max_tension =
         std::fmax(peak->max_tension,
                   projectile_max_tension(sim.mesh(), sim.state(), sim.problem().diagnostics));
+    const ProjectileDamage dmg =
+        projectile_damage(sim.mesh(), sim.state(), sim.problem().diagnostics);
+    if (dmg.failed && !peak->failed) {
+      peak->failed = true;
+      peak->failed_time = sim.time();
+    }
+    peak->damaged_peak = std::fmax(peak->damaged_peak, dmg.damaged_mass_fraction);
   };
   const std::size_t earlier_columns = opts.history_columns.size();
   HistoryHook earlier_values = std::move(opts.history_values);
-  opts.history_columns.insert(
-      opts.history_columns.end(),
-      {"projectile_tip_z", "projectile_velocity_z", "projectile_max_tension"});
+  opts.history_columns.insert(opts.history_columns.end(),
+                              {"projectile_tip_z", "projectile_velocity_z",
+                               "projectile_max_tension", "projectile_damaged_mass_fraction"});
   opts.history_values = [earlier_values, earlier_columns](const Simulation& sim,
                                                           std::span<double> v) {
     if (earlier_values) earlier_values(sim, v.first(earlier_columns));
@@ -44,12 +56,20 @@ bool attach_impact_diagnostics(const Problem& problem, RunOptions& opts) {
     v[earlier_columns] = projectile_tip_z(sim.mesh(), sim.state(), d);
     v[earlier_columns + 1] = projectile_velocity_z(sim.mesh(), sim.state(), d);
     v[earlier_columns + 2] = projectile_max_tension(sim.mesh(), sim.state(), d);
+    v[earlier_columns + 3] = projectile_damage(sim.mesh(), sim.state(), d).damaged_mass_fraction;
   };
   const std::filesystem::path outdir = opts.outdir;
   opts.summary_keys.push_back([peak, outdir](const Simulation& sim, toml::table& out) {
     const ImpactDiagnosticsControls& d = sim.problem().diagnostics;
     const ImpactReport r = impact_report(sim.mesh(), sim.state(), d);
     insert_summary_keys(r, d, peak->max_strain_rate, out);
+    const bool failed = peak->failed || r.projectile.failed;
+    out.insert_or_assign("projectile_failed", failed);
+    out.insert_or_assign("projectile_failed_at_end", r.projectile.failed);
+    out.insert_or_assign("projectile_failed_time_s",
+                         peak->failed ? peak->failed_time : (failed ? sim.time() : NAN));
+    out.insert_or_assign("projectile_damaged_mass_fraction_peak",
+                         std::fmax(peak->damaged_peak, r.projectile.damaged_mass_fraction));
     out.insert_or_assign(
         "projectile_max_tension_pa",
         std::fmax(peak->max_tension, projectile_max_tension(sim.mesh(), sim.state(), d)));

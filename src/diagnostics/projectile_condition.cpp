@@ -64,9 +64,9 @@ double projectile_velocity_z(const Mesh& m, const State& s, const ImpactDiagnost
   return mass > 0.0 ? mom / mass : NAN;
 }
 
-ProjectileCondition projectile_condition(const Mesh& m, const State& s,
-                                         const ImpactDiagnosticsControls& d) {
-  ProjectileCondition p;
+ProjectileDamage projectile_damage(const Mesh& m, const State& s,
+                                   const ImpactDiagnosticsControls& d) {
+  ProjectileDamage p;
   double damaged = 0.0;
   for (int j = 0; j < m.ny; ++j)
     for (int i = 0; i < m.nx; ++i) {
@@ -86,6 +86,16 @@ ProjectileCondition projectile_condition(const Mesh& m, const State& s,
       }
     }
   p.damaged_mass_fraction = p.mass > 0.0 ? damaged / p.mass : NAN;
+  return p;
+}
+
+ProjectileCondition projectile_condition(const Mesh& m, const State& s,
+                                         const ImpactDiagnosticsControls& d) {
+  ProjectileCondition p;
+  const ProjectileDamage dmg = projectile_damage(m, s, d);
+  p.mass = dmg.mass;
+  p.damaged_mass_fraction = dmg.damaged_mass_fraction;
+  p.failed = dmg.failed;
   p.max_plastic_strain =
       max_over_present(m, s, d, [](const MaterialState& ms, std::size_t c) { return ms.eps_p[c]; });
   p.max_strain_rate = projectile_max_strain_rate(m, s, d);

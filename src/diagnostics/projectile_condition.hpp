@@ -16,6 +16,16 @@ struct ProjectileCondition {
   double velocity_z = NAN;             // mass-averaged y (z) velocity (m/s)
 };
 
+struct ProjectileDamage {
+  double mass = 0.0;                   // kg
+  double damaged_mass_fraction = NAN;  // mass with damage >= 0.5 / mass
+  bool failed = false;                 // damaged material where the projectile is present
+};
+
+// The damage part of projectile_condition, alone (one pass, no allocation: called every step).
+[[nodiscard]] ProjectileDamage projectile_damage(const Mesh& m, const State& s,
+                                                 const ImpactDiagnosticsControls& d);
+
 [[nodiscard]] ProjectileCondition projectile_condition(const Mesh& m, const State& s,
                                                        const ImpactDiagnosticsControls& d);
 
