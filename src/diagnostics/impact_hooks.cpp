@@ -20,6 +20,9 @@ struct PeakTracker {
   bool failed = false;
   double failed_time = NAN;
   double damaged_peak = 0.0;
+  // This step's values, for the history row written right after on_step (no second pass).
+  long step = -1;
+  double tension = 0.0, damaged_fraction = NAN;
 };
 
 }  // namespace
@@ -33,11 +36,12 @@ bool attach_impact_diagnostics(const Problem& problem, RunOptions& opts) {
     const double rate =
         projectile_max_strain_rate(sim.mesh(), sim.state(), sim.problem().diagnostics);
     peak->max_strain_rate = std::fmax(peak->max_strain_rate, rate);
-    peak->max_tension =
-        std::fmax(peak->max_tension,
-                  projectile_max_tension(sim.mesh(), sim.state(), sim.problem().diagnostics));
+    peak->step = sim.steps();
+    peak->tension = projectile_max_tension(sim.mesh(), sim.state(), sim.problem().diagnostics);
+    peak->max_tension = std::fmax(peak->max_tension, peak->tension);
     const ProjectileDamage dmg =
         projectile_damage(sim.mesh(), sim.state(), sim.problem().diagnostics);
+    peak->damaged_fraction = dmg.damaged_mass_fraction;
     if (dmg.failed && !peak->failed) {
       peak->failed = true;
       peak->failed_time = sim.time();
@@ -49,14 +53,20 @@ bool attach_impact_diagnostics(const Problem& problem, RunOptions& opts) {
   opts.history_columns.insert(opts.history_columns.end(),
                               {"projectile_tip_z", "projectile_velocity_z",
                                "projectile_max_tension", "projectile_damaged_mass_fraction"});
-  opts.history_values = [earlier_values, earlier_columns](const Simulation& sim,
-                                                          std::span<double> v) {
+  opts.history_values = [earlier_values, earlier_columns, peak](const Simulation& sim,
+                                                                std::span<double> v) {
     if (earlier_values) earlier_values(sim, v.first(earlier_columns));
     const ImpactDiagnosticsControls& d = sim.problem().diagnostics;
     v[earlier_columns] = projectile_tip_z(sim.mesh(), sim.state(), d);
     v[earlier_columns + 1] = projectile_velocity_z(sim.mesh(), sim.state(), d);
-    v[earlier_columns + 2] = projectile_max_tension(sim.mesh(), sim.state(), d);
-    v[earlier_columns + 3] = projectile_damage(sim.mesh(), sim.state(), d).damaged_mass_fraction;
+    // on_step has just evaluated this step's state; rows written without a step before them
+    // (the first row, a restart's) evaluate it here.
+    const bool fresh = peak->step == sim.steps();
+    v[earlier_columns + 2] =
+        fresh ? peak->tension : projectile_max_tension(sim.mesh(), sim.state(), d);
+    v[earlier_columns + 3] =
+        fresh ? peak->damaged_fraction
+              : projectile_damage(sim.mesh(), sim.state(), d).damaged_mass_fraction;
   };
   const std::filesystem::path outdir = opts.outdir;
   opts.summary_keys.push_back([peak, outdir](const Simulation& sim, toml::table& out) {
