@@ -49,23 +49,22 @@ void mark_interface_band(const Mesh& m, const State& s, int width, std::vector<s
       const std::size_t c = m.cell(i, j);
       scratch[c] = static_cast<std::uint8_t>(scratch[c] | band[c]);
     }
-    // Dilate by `width`: along i into band, then along j into scratch, then back (separable max).
+  // Dilate by `width`: along i from scratch into band, then along j from band into scratch
+  // (a separable max over the square), and the result back into band.
+  auto dilate = [&](const std::vector<std::uint8_t>& from, std::vector<std::uint8_t>& to,
+                    bool along_i) {
 #pragma omp parallel for schedule(static)
-  for (int j = 0; j < m.ny; ++j)
-    for (int i = 0; i < m.nx; ++i) {
-      std::uint8_t b = 0;
-      for (int d = std::max(0, i - width); d <= std::min(m.nx - 1, i + width) && !b; ++d)
-        b = scratch[m.cell(d, j)];
-      band[m.cell(i, j)] = b;
-    }
-#pragma omp parallel for schedule(static)
-  for (int j = 0; j < m.ny; ++j)
-    for (int i = 0; i < m.nx; ++i) {
-      std::uint8_t b = 0;
-      for (int d = std::max(0, j - width); d <= std::min(m.ny - 1, j + width) && !b; ++d)
-        b = band[m.cell(i, d)];
-      scratch[m.cell(i, j)] = b;
-    }
+    for (int j = 0; j < m.ny; ++j)
+      for (int i = 0; i < m.nx; ++i) {
+        const int at = along_i ? i : j, last = (along_i ? m.nx : m.ny) - 1;
+        std::uint8_t b = 0;
+        for (int d = std::max(0, at - width); d <= std::min(last, at + width) && !b; ++d)
+          b = from[along_i ? m.cell(d, j) : m.cell(i, d)];
+        to[m.cell(i, j)] = b;
+      }
+  };
+  dilate(scratch, band, true);
+  dilate(band, scratch, false);
   band.swap(scratch);
 }
 
