@@ -112,5 +112,54 @@ TEST(StrainPartition, SphereIntoPlateConservesEnergyAndStrainsTheSteelLess) {
   EXPECT_LT(eps[1], 0.75 * eps[0]);
 }
 
+// The steel's heating beyond its plastic work, in the same run: its internal-energy gain less
+// Y * integral(eps_p dV) (EPP, Y = 3 GPa; the rest is its shock heating, the same in both modes,
+// and round-off). With the compliance partition each solid is heated by its own strain and the
+// slip work goes to the graphite, so the steel's excess is no larger than with equal strain
+// rates. Measured (25 um, 0.3 us): excess 25.8 mJ (equal) and 24.9 mJ (compliance), against
+// 36.7 mJ when every solid's work was rescaled to the nodes' total (the code before this test:
+// the steel took part of the slip work). Asserted: compliance excess below 1.2 x equal's.
+struct SteelHeat {
+  double gain = 0.0, plastic = 0.0;
+};
+SteelHeat steel_heat(const std::string& mode) {
+  const Problem p = testing::load_verification_deck("sphere_into_plate.toml",
+                                                    {"numerics.mixed_strain=\"" + mode + "\""});
+  std::size_t steel = 0;
+  for (std::size_t q = 0; q < p.materials.size(); ++q)
+    if (p.materials[q].name == "steel") steel = q;
+  Simulation sim(p);
+  auto internal = [&](double& plastic) {
+    const Mesh& m = sim.mesh();
+    const MaterialState& ms = sim.state().mat[steel];
+    double e = 0.0;
+    plastic = 0.0;
+    for (int j = 0; j < m.ny; ++j)
+      for (int i = 0; i < m.nx; ++i) {
+        const std::size_t c = m.cell(i, j);
+        if (ms.vf[c] <= 0.0) continue;
+        const double mass = ms.vf[c] * ms.rho[c] * m.volume[c];
+        e += mass * ms.sie[c];
+        plastic += mass / 7830.0 * 3e9 * ms.eps_p[c];
+      }
+    return e;
+  };
+  double ignored = 0.0;
+  const double e0 = internal(ignored);
+  EXPECT_NO_THROW(sim.run_to(p.time.t_end, 20000));
+  SteelHeat h;
+  h.gain = internal(h.plastic) - e0;
+  return h;
+}
+TEST(StrainPartition, SteelIsHeatedByItsOwnStrainNotTheSlip) {
+  const SteelHeat eq = steel_heat("equal"), co = steel_heat("compliance");
+  std::printf(
+      "[verification] sphere_into_plate steel heating beyond plastic work: equal %.3e J "
+      "(gain %.3e, plastic %.3e), compliance %.3e J (gain %.3e, plastic %.3e)\n",
+      eq.gain - eq.plastic, eq.gain, eq.plastic, co.gain - co.plastic, co.gain, co.plastic);
+  ASSERT_GT(eq.plastic, 0.0);
+  EXPECT_LT(co.gain - co.plastic, 1.2 * (eq.gain - eq.plastic));
+}
+
 }  // namespace
 }  // namespace crater

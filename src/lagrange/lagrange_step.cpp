@@ -262,11 +262,26 @@ void lagrange_correct(const std::vector<Material>& materials, const Mesh& m, boo
           total += work[k];
           shared_total += strain_share(ws, k, c) * work[k];
         }
-        // Mixed-strain partition: each solid's work with its own strain rate, rescaled so the
-        // total is the nodes' (kept unscaled when the shares would flip or blow up its sign).
-        const bool rescale = ws.strain_partition && total * shared_total > 0.0;
-        for (std::size_t k = 1; k < nmat; ++k)
-          dE[k] -= rescale ? total * strain_share(ws, k, c) * work[k] / shared_total : work[k];
+        // Mixed-strain partition: each solid does the work of its own strain rate, f_k S_k : D'.
+        // With unequal stresses these do not add up to the nodes' work; the rest is the work of
+        // the slip between the solids (a stress jump across the interface times the strain the
+        // stiff solid does not take), and it heats the solids that take more than the cell's
+        // strain (f_k > 1), in proportion to that excess: the slip runs through them. (Rescaling
+        // every solid's work to the total instead heated the steel of the study by ~400 K per
+        // microsecond at 3500 m/s beyond its plastic work.)
+        double slip_weight = 0.0;  // sum of phi_k (f_k - 1) over the solids with f_k > 1
+        if (ws.strain_partition)
+          for (std::size_t k = 1; k < nmat; ++k)
+            if (s.mat[k].has_strength() && s.mat[k].vf[c] > 0.0)
+              slip_weight += s.mat[k].vf[c] * std::max(strain_share(ws, k, c) - 1.0, 0.0);
+        const double slip_work = total - shared_total;
+        for (std::size_t k = 1; k < nmat; ++k) {
+          if (!s.mat[k].has_strength() || s.mat[k].vf[c] <= 0.0) continue;
+          const double f = strain_share(ws, k, c);
+          dE[k] -= slip_weight > 0.0 ? f * work[k] + slip_work * s.mat[k].vf[c] *
+                                                         std::max(f - 1.0, 0.0) / slip_weight
+                                     : work[k];
+        }
       }
       for (std::size_t k = 0; k < nmat; ++k) {
         MaterialState& ms = s.mat[k];
