@@ -1,0 +1,66 @@
+// lagrange/eos_update: the mixture sound speed of the time step, c_l^2 = max_k (c_k^2 + 4 G_k /
+// (3 rho_k)), and the rule that a failed solid at p <= 0 (no deviator: stress_update.cpp) adds no
+// shear wave. Why it matters: a failed graphite sliver that had opened to 0.005 kg/m^3 in a steel
+// cell (it takes the cell's expansion at zero pressure) counted 4 G / (3 rho) and gave
+// c = 1.3e6 m/s, which collapsed the study's time step to 4e-13 s at 0.53 us (12.5 um, 2685 m/s).
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "lagrange/eos_update.hpp"
+#include "lagrange/material_response.hpp"
+#include "support/verification_support.hpp"
+
+namespace crater {
+namespace {
+
+struct SliverCell {
+  Problem pb;
+  State s;
+  std::size_t c = 0, steel = 0, graphite = 0;
+  SliverCell() : pb(testing::load_verification_deck("sphere_into_plate.toml", {})) {
+    Simulation sim(pb);
+    s = sim.state();
+    for (std::size_t k = 0; k < pb.materials.size(); ++k) {
+      if (pb.materials[k].name == "steel") steel = k;
+      if (pb.materials[k].name == "graphite") graphite = k;
+    }
+    c = pb.mesh.cell(10, 10);
+    // Steel at its reference state, a graphite sliver opened far below its density at p = 0.
+    s.mat[0].vf[c] = 0.0;
+    s.mat[steel].vf[c] = 1.0 - 2e-4;
+    s.mat[steel].rho[c] = 7830.0;
+    s.mat[steel].p[c] = 0.0;
+    s.mat[steel].c2[c] = 4578.0 * 4578.0;
+    s.mat[graphite].vf[c] = 2e-4;
+    s.mat[graphite].rho[c] = 5e-3;
+    s.mat[graphite].p[c] = 0.0;
+    s.mat[graphite].c2[c] = 0.0;
+  }
+  double steel_longitudinal() const {
+    const double G = material_shear_modulus(pb.materials[steel], s.mat[steel], c);
+    return std::sqrt(4578.0 * 4578.0 + 4.0 * G / (3.0 * 7830.0));
+  }
+};
+
+TEST(MixtureSoundSpeed, FailedSolidAtZeroPressureAddsNoShearWave) {
+  SliverCell t;
+  t.s.mat[t.graphite].damage[t.c] = 1.0;
+  update_mixture(t.pb.materials, t.pb.mesh, t.s);
+  // Steel (G = 80 GPa): c_l = sqrt(4578^2 + 4 * 80e9 / (3 * 7830)) = sqrt(2.0958e7 + 1.3623e7)
+  // = 5880.6 m/s.
+  EXPECT_NEAR(t.s.soundspeed[t.c], t.steel_longitudinal(), 1e-9 * t.steel_longitudinal());
+  EXPECT_NEAR(t.s.soundspeed[t.c], 5880.6, 0.1);
+}
+
+TEST(MixtureSoundSpeed, IntactSliverStillCountsItsShearWave) {
+  SliverCell t;
+  t.s.mat[t.graphite].damage[t.c] = 0.0;
+  update_mixture(t.pb.materials, t.pb.mesh, t.s);
+  // The intact sliver keeps its shear modulus (G_g(0) = 10 GPa in the deck): 4 G / (3 rho) with
+  // rho = 5e-3 kg/m^3 is 2.7e12 m^2/s^2, c ~ 1.6e6 m/s: far above the steel's.
+  EXPECT_GT(t.s.soundspeed[t.c], 100.0 * t.steel_longitudinal());
+}
+
+}  // namespace
+}  // namespace crater
