@@ -1,8 +1,8 @@
 // lagrange/eos_update: the mixture sound speed of the time step, c_l^2 = max_k (c_k^2 + 4 G_k /
-// (3 rho_k)), and the rule that a failed solid at p <= 0 (no deviator: stress_update.cpp) adds no
-// shear wave. Why it matters: a failed graphite sliver that had opened to 0.005 kg/m^3 in a steel
-// cell (it takes the cell's expansion at zero pressure) counted 4 G / (3 rho) and gave
-// c = 1.3e6 m/s, which collapsed the study's time step to 4e-13 s at 0.53 us (12.5 um, 2685 m/s).
+// (3 max(rho_k, rho_cell))): a solid lighter than its cell adds at most G / rho_cell. Why it
+// matters: a failed graphite sliver that had opened to 0.005 kg/m^3 in a steel cell counted
+// 4 G / (3 rho) with its own density, c = 1.3e6 m/s, and collapsed the study's time step to
+// 4e-13 s at 0.53 us (12.5 um, 2685 m/s). A pure cell keeps c^2 + 4 G / (3 rho).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -43,23 +43,25 @@ struct SliverCell {
   }
 };
 
-TEST(MixtureSoundSpeed, FailedSolidAtZeroPressureAddsNoShearWave) {
-  SliverCell t;
-  t.s.mat[t.graphite].damage[t.c] = 1.0;
-  update_mixture(t.pb.materials, t.pb.mesh, t.s);
-  // Steel (G = 80 GPa): c_l = sqrt(4578^2 + 4 * 80e9 / (3 * 7830)) = sqrt(2.0958e7 + 1.3623e7)
-  // = 5880.6 m/s.
-  EXPECT_NEAR(t.s.soundspeed[t.c], t.steel_longitudinal(), 1e-9 * t.steel_longitudinal());
-  EXPECT_NEAR(t.s.soundspeed[t.c], 5880.6, 0.1);
+TEST(MixtureSoundSpeed, LightSliverInADenseCellDoesNotSetTheSpeed) {
+  for (const double damage : {0.0, 1.0}) {
+    SliverCell t;
+    t.s.mat[t.graphite].damage[t.c] = damage;
+    update_mixture(t.pb.materials, t.pb.mesh, t.s);
+    // The sliver adds at most 4 G_g / (3 rho_cell) = 4 * 10e9 / (3 * 7828) = 1.7e6 m^2/s^2; the
+    // steel (G = 80 GPa) sets c_l = sqrt(4578^2 + 4 * 80e9 / (3 * 7830)) = sqrt(2.0958e7 +
+    // 1.3623e7) = 5880.6 m/s. (With the sliver's own density: ~1.6e6 m/s.)
+    EXPECT_NEAR(t.s.soundspeed[t.c], t.steel_longitudinal(), 1e-9 * t.steel_longitudinal());
+    EXPECT_NEAR(t.s.soundspeed[t.c], 5880.6, 0.1) << "damage " << damage;
+  }
 }
 
-TEST(MixtureSoundSpeed, IntactSliverStillCountsItsShearWave) {
+TEST(MixtureSoundSpeed, PureSolidCellKeepsItsLongitudinalSpeed) {
   SliverCell t;
-  t.s.mat[t.graphite].damage[t.c] = 0.0;
+  t.s.mat[t.steel].vf[t.c] = 1.0;
+  t.s.mat[t.graphite].vf[t.c] = 0.0;
   update_mixture(t.pb.materials, t.pb.mesh, t.s);
-  // The intact sliver keeps its shear modulus (G_g(0) = 10 GPa in the deck): 4 G / (3 rho) with
-  // rho = 5e-3 kg/m^3 is 2.7e12 m^2/s^2, c ~ 1.6e6 m/s: far above the steel's.
-  EXPECT_GT(t.s.soundspeed[t.c], 100.0 * t.steel_longitudinal());
+  EXPECT_NEAR(t.s.soundspeed[t.c], 5880.6, 0.1);
 }
 
 }  // namespace

@@ -91,16 +91,20 @@ void update_mixture(const std::vector<Material>& materials, const Mesh& mesh, St
       if (f <= 0.0) continue;
       rho += f * ms.rho[c];
       p += f * ms.p[c];
-      // Solids: the longitudinal sound speed, c^2 + 4 G / (3 rho) (DESIGN §3 time step). A
-      // failed solid at p <= 0 carries no deviator (lagrange/stress_update.cpp), so no shear
-      // wave: counting one let a failed graphite sliver that had opened to 0.005 kg/m^3 in a
-      // steel cell (it takes the cell's expansion at zero pressure) set c = 1.3e6 m/s and
-      // collapse the time step (the study deck, 12.5 um, 2685 m/s, 0.52 us).
+    }
+    for (std::size_t m = 1; m < nmat; ++m) {
+      const MaterialState& ms = s.mat[m];
+      if (ms.vf[c] <= 0.0) continue;
+      // Solids: the longitudinal sound speed, c^2 + 4 G / (3 rho) (DESIGN §3 time step), with rho
+      // no lower than the cell's: a solid lighter than the cell pushes nodes that carry the
+      // cell's mass, so its shear stiffness per unit of that mass is at most G / rho_cell. (With
+      // its own density, a failed graphite sliver that had opened to 0.005 kg/m^3 in a steel
+      // cell set c = 1.3e6 m/s and collapsed the study's time step: 12.5 um, 2685 m/s, 0.52 us.)
+      // A pure cell keeps c^2 + 4 G / (3 rho) exactly.
       double cl2 = ms.c2[c];
-      const bool no_shear = ms.has_strength() && is_failed(ms.damage[c]) && ms.p[c] <= 0.0;
-      if (materials[m].strength && ms.rho[c] > 0.0 && !no_shear) {
+      if (materials[m].strength && ms.rho[c] > 0.0) {
         const double G = material_shear_modulus(materials[m], ms, static_cast<std::size_t>(c));
-        cl2 += 4.0 * G / (3.0 * ms.rho[c]);
+        cl2 += 4.0 * G / (3.0 * std::max(ms.rho[c], rho));
       }
       c2 = std::max(c2, cl2);
     }
