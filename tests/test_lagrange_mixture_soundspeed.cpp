@@ -21,10 +21,8 @@ struct SliverCell {
   SliverCell() : pb(testing::load_verification_deck("sphere_into_plate.toml", {})) {
     Simulation sim(pb);
     s = sim.state();
-    for (std::size_t k = 0; k < pb.materials.size(); ++k) {
-      if (pb.materials[k].name == "steel") steel = k;
-      if (pb.materials[k].name == "graphite") graphite = k;
-    }
+    steel = testing::material_named(pb, "steel");
+    graphite = testing::material_named(pb, "graphite");
     c = pb.mesh.cell(10, 10);
     // Steel at its reference state, a graphite sliver opened far below its density at p = 0.
     s.mat[0].vf[c] = 0.0;

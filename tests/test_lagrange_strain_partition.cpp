@@ -24,10 +24,8 @@ struct Cell {
     std::vector<bool> solid;
     for (const Material& m : pb.materials) solid.push_back(m.strength.has_value());
     ws.allocate(pb.mesh, solid);
-    for (std::size_t k = 0; k < pb.materials.size(); ++k) {
-      if (pb.materials[k].name == "steel") steel = k;
-      if (pb.materials[k].name == "graphite") graphite = k;
-    }
+    steel = testing::material_named(pb, "steel");
+    graphite = testing::material_named(pb, "graphite");
     c = pb.mesh.cell(10, 10);
   }
   // Fractions of void, steel, graphite in cell c; graphite at zero pressure (G_g(0) = 10 GPa,
@@ -94,9 +92,7 @@ TEST(StrainPartition, SphereIntoPlateConservesEnergyAndStrainsTheSteelLess) {
   for (int k = 0; k < 2; ++k) {
     const Problem p = testing::load_verification_deck(
         "sphere_into_plate.toml", {std::string("numerics.mixed_strain=\"") + modes[k] + "\""});
-    std::size_t steel = 0;
-    for (std::size_t q = 0; q < p.materials.size(); ++q)
-      if (p.materials[q].name == "steel") steel = q;
+    const std::size_t steel = testing::material_named(p, "steel");
     Simulation sim(p);
     const ConservedTotals t0 = sim.totals();
     ASSERT_NO_THROW(sim.run_to(p.time.t_end, 20000));
@@ -125,9 +121,7 @@ struct SteelHeat {
 SteelHeat steel_heat(const std::string& mode) {
   const Problem p = testing::load_verification_deck("sphere_into_plate.toml",
                                                     {"numerics.mixed_strain=\"" + mode + "\""});
-  std::size_t steel = 0;
-  for (std::size_t q = 0; q < p.materials.size(); ++q)
-    if (p.materials[q].name == "steel") steel = q;
+  const std::size_t steel = testing::material_named(p, "steel");
   Simulation sim(p);
   auto internal = [&](double& plastic) {
     const Mesh& m = sim.mesh();

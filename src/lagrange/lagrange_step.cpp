@@ -253,14 +253,17 @@ void lagrange_correct(const std::vector<Material>& materials, const Mesh& m, boo
           }
         std::array<double, kMaxMaterials> work{};  // phi_k S_k : D' dt of each solid
         double total = 0.0, shared_total = 0.0;
+        double slip_weight = 0.0;  // sum of phi_k (f_k - 1) over the solids with f_k > 1
         for (std::size_t k = 1; k < nmat; ++k) {
           const MaterialState& ms = s.mat[k];
           if (!ms.has_strength() || ms.vf[c] <= 0.0) continue;
           const auto& w = ws.mat[k];
           const Deviator dev{w.sxx_half[c], w.syy_half[c], w.sxy_half[c]};
           work[k] = ms.vf[c] * dt * deviatoric_power(dev, g, ub, vb);
+          const double f = strain_share(ws, k, c);
           total += work[k];
-          shared_total += strain_share(ws, k, c) * work[k];
+          shared_total += f * work[k];
+          slip_weight += ms.vf[c] * std::max(f - 1.0, 0.0);
         }
         // Mixed-strain partition: each solid does the work of its own strain rate, f_k S_k : D'.
         // With unequal stresses these do not add up to the nodes' work; the rest is the work of
@@ -269,11 +272,6 @@ void lagrange_correct(const std::vector<Material>& materials, const Mesh& m, boo
         // strain (f_k > 1), in proportion to that excess: the slip runs through them. (Rescaling
         // every solid's work to the total instead heated the steel of the study by ~400 K per
         // microsecond at 3500 m/s beyond its plastic work.)
-        double slip_weight = 0.0;  // sum of phi_k (f_k - 1) over the solids with f_k > 1
-        if (ws.strain_partition)
-          for (std::size_t k = 1; k < nmat; ++k)
-            if (s.mat[k].has_strength() && s.mat[k].vf[c] > 0.0)
-              slip_weight += s.mat[k].vf[c] * std::max(strain_share(ws, k, c) - 1.0, 0.0);
         const double slip_work = total - shared_total;
         for (std::size_t k = 1; k < nmat; ++k) {
           if (!s.mat[k].has_strength() || s.mat[k].vf[c] <= 0.0) continue;

@@ -15,6 +15,12 @@ Problem load_verification_deck(const std::string& file, const std::vector<std::s
   return load_deck(path, overrides);
 }
 
+std::size_t material_named(const Problem& problem, const std::string& name) {
+  for (std::size_t k = 0; k < problem.materials.size(); ++k)
+    if (problem.materials[k].name == name) return k;
+  return 0;
+}
+
 std::unique_ptr<Simulation> run_to_end(const Problem& problem) {
   auto sim = std::make_unique<Simulation>(problem);
   sim->run_to(problem.time.t_end, problem.time.max_steps);

@@ -15,6 +15,9 @@ namespace crater::testing {
 Problem load_verification_deck(const std::string& file,
                                const std::vector<std::string>& overrides = {});
 
+// Index of the material named `name` in the problem (0, void, if there is none).
+std::size_t material_named(const Problem& problem, const std::string& name);
+
 // Runs a problem to its deck's end time and returns the simulation (not copyable, hence owned).
 std::unique_ptr<Simulation> run_to_end(const Problem& problem);
 
