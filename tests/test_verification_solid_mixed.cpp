@@ -58,5 +58,45 @@ TEST(VerificationSolid, SphereIntoPlateMixedCellsStayBounded) {
   EXPECT_LT(energy_err, 1e-6);
 }
 
+TEST(VerificationSolid, SphereTranslatingThroughVoidStaysUnstressed) {
+  // Nothing acts on the sphere: every node that moves at all moves with it, and the steel keeps
+  // its rest state. Bounds: nodes within 1e-9 of 3500 m/s (the remap's round-off); steel
+  // pressure and deviator within 50 MPa, 1.7 % of its yield (the painted boundary's mixed
+  // cells relax their initial volume share); no damage. Before the momentum remap bounded the
+  // velocity of nodes whose mass is round-off, void nodes here reached 1.2e18 m/s (and in the
+  // study deck at 3500 m/s a void node's -145 km/s emptied a cell and put steel at -26 GPa).
+  const Problem p = testing::load_verification_deck("sphere_in_void_rz.toml");
+  Simulation sim(p);
+  const std::size_t steel = testing::material_named(p, "steel");
+  ASSERT_GT(steel, 0u);
+  const Mesh& m = sim.mesh();
+  double max_speed = 0.0, max_stress = 0.0, max_damage = 0.0;
+  while (sim.time() < p.time.t_end) {
+    ASSERT_NO_THROW(sim.step(p.time.t_end));
+    const State& s = sim.state();
+    for (int j = 0; j <= m.ny; ++j)
+      for (int i = 0; i <= m.nx; ++i) {
+        const std::size_t n = m.node(i, j);
+        max_speed = std::max(max_speed, std::hypot(s.u[n], s.v[n]));
+      }
+    const MaterialState& ms = s.mat[steel];
+    for (int j = 0; j < m.ny; ++j)
+      for (int i = 0; i < m.nx; ++i) {
+        const std::size_t c = m.cell(i, j);
+        if (ms.vf[c] <= 0.0) continue;
+        max_stress = std::max({max_stress, std::abs(ms.p[c]), std::abs(ms.sxx[c]),
+                               std::abs(ms.syy[c]), std::abs(ms.sxy[c])});
+        max_damage = std::max(max_damage, ms.damage[c]);
+      }
+  }
+  std::printf(
+      "[verification] sphere in void, %ld steps: max node speed %.9g m/s, max |stress| "
+      "in steel %.3e Pa, max damage %.2f\n",
+      sim.steps(), max_speed, max_stress, max_damage);
+  EXPECT_LE(max_speed, 3500.0 * (1.0 + 1e-9));
+  EXPECT_LT(max_stress, 50e6);
+  EXPECT_EQ(max_damage, 0.0);
+}
+
 }  // namespace
 }  // namespace crater

@@ -10,7 +10,7 @@ namespace crater {
 
 struct Workspace {
   // Node-sized.
-  std::vector<double> u1, v1;     // end-of-step node velocities
+  std::vector<double> u1, v1;     // end-of-step node velocities (the remap's scratch copy of u, v)
   std::vector<double> node_mass;  // Lagrange-phase nodal mass
   // Area-weighted RZ forces: nodal mass per radian-free area (sum of rho dA / 4), the ratio
   // node_mass / node_area_mass, and the face fluxes of that ratio times the velocity, with

@@ -111,6 +111,17 @@ void remap_momentum(Direction dir, const Problem& pb, State& s, Workspace& ws) {
       ws.ke_flux[n] = 0.5 * (us * us + vs * vs) * nf;
     }
 
+  // The update below writes s.u, s.v in place and bounds each node by its neighbours' old
+  // velocities: a copy of them in the Lagrange phase's u1, v1, free during the remap.
+  const auto nnode = static_cast<long>(s.u.size());
+#pragma omp parallel for schedule(static)
+  for (long n = 0; n < nnode; ++n) {
+    ws.u1[n] = s.u[n];
+    ws.v1[n] = s.v[n];
+  }
+  const std::vector<double>& u_old = ws.u1;
+  const std::vector<double>& v_old = ws.v1;
+
   const bool fix = pb.numerics.kinetic_energy_fix;
 #pragma omp parallel for schedule(static)
   for (int j = 0; j <= m.ny; ++j)
@@ -120,8 +131,23 @@ void remap_momentum(Direction dir, const Problem& pb, State& s, Workspace& ws) {
       ws.ke_defect[n] = 0.0;
       if (mpost <= 0.0) continue;
       const double u0 = s.u[n], v0 = s.v[n];
-      const double u1 = (u0 * mpre + ws.mom_flux_u[b] - ws.mom_flux_u[n]) / mpost;
-      const double v1 = (v0 * mpre + ws.mom_flux_v[b] - ws.mom_flux_v[n]) / mpost;
+      // The limited update keeps a node's velocity within its and its neighbours' old
+      // velocities along the sweep. Clamped to that range: in smooth flow the clamp moves a
+      // velocity by round-off only (largest momentum change measured 1e-20 kg m/s on the study
+      // deck), but where a node's mass is itself round-off (its cells hold slivers a flux left
+      // behind) the quotient is noise. Unclamped, void nodes above a sphere moving through void
+      // reached 1e18 m/s; in the study deck a void node got -145 km/s, its void cell closed to a
+      // negative volume, the remap emptied it and took the volume from the steel beside it
+      // (-26 GPa: the 12.5 um 3500 m/s projectile "failed" at 0.012 us). A massless node keeps
+      // its velocity (accelerate), so the noise stayed. The KE defect below is taken after the
+      // clamp, so total energy stays conserved.
+      const std::size_t nb = b, na = m.node(i + di, j + dj);
+      const double u1 =
+          std::clamp((u0 * mpre + ws.mom_flux_u[b] - ws.mom_flux_u[n]) / mpost,
+                     std::min({u_old[nb], u0, u_old[na]}), std::max({u_old[nb], u0, u_old[na]}));
+      const double v1 =
+          std::clamp((v0 * mpre + ws.mom_flux_v[b] - ws.mom_flux_v[n]) / mpost,
+                     std::min({v_old[nb], v0, v_old[na]}), std::max({v_old[nb], v0, v_old[na]}));
       if (fix) {
         const double ke_target = 0.5 * mpre * (u0 * u0 + v0 * v0) + ws.ke_flux[b] - ws.ke_flux[n];
         ws.ke_defect[n] = ke_target - 0.5 * mpost * (u1 * u1 + v1 * v1);
