@@ -138,16 +138,16 @@ void remap_momentum(Direction dir, const Problem& pb, State& s, Workspace& ws) {
       // behind) the quotient is noise. Unclamped, void nodes above a sphere moving through void
       // reached 1e18 m/s; in the study deck a void node got -145 km/s, its void cell closed to a
       // negative volume, the remap emptied it and took the volume from the steel beside it
-      // (-26 GPa: the 12.5 um 3500 m/s projectile "failed" at 0.012 us). A massless node keeps
+      // (-26 GPa: the 12.5 um 3500 m/s projectile "failed" at 0.013 us). A massless node keeps
       // its velocity (accelerate), so the noise stayed. The KE defect below is taken after the
       // clamp, so total energy stays conserved.
-      const std::size_t nb = b, na = m.node(i + di, j + dj);
+      const std::size_t na = m.node(i + di, j + dj);  // b is the node before
       const double u1 =
           std::clamp((u0 * mpre + ws.mom_flux_u[b] - ws.mom_flux_u[n]) / mpost,
-                     std::min({u_old[nb], u0, u_old[na]}), std::max({u_old[nb], u0, u_old[na]}));
+                     std::min({u_old[b], u0, u_old[na]}), std::max({u_old[b], u0, u_old[na]}));
       const double v1 =
           std::clamp((v0 * mpre + ws.mom_flux_v[b] - ws.mom_flux_v[n]) / mpost,
-                     std::min({v_old[nb], v0, v_old[na]}), std::max({v_old[nb], v0, v_old[na]}));
+                     std::min({v_old[b], v0, v_old[na]}), std::max({v_old[b], v0, v_old[na]}));
       if (fix) {
         const double ke_target = 0.5 * mpre * (u0 * u0 + v0 * v0) + ws.ke_flux[b] - ws.ke_flux[n];
         ws.ke_defect[n] = ke_target - 0.5 * mpost * (u1 * u1 + v1 * v1);
