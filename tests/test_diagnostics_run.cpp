@@ -22,7 +22,7 @@ namespace {
 
 const char* const kStandardHistory =
     "step,time,dt,mass,momentum_x,momentum_y,internal_energy,kinetic_energy,total_energy,"
-    "mass_error_rel,energy_error_rel";
+    "mass_error_rel,energy_error_rel,dt_limit_x,dt_limit_y";
 
 std::string first_line(const fs::path& p) {
   std::ifstream in(p);
@@ -104,6 +104,9 @@ tip = [float(r['projectile_tip_z']) for r in rows]
 vel = [float(r['projectile_velocity_z']) for r in rows]
 assert tip[-1] == d['projectile_tip_z_m'] and abs(tip[0]) < h and tip[-1] < tip[0]
 assert -v0 <= vel[0] < vel[-1] < 0, (vel[0], vel[-1])
+# The cell that set each step's time step: none before the first step, then inside the mesh.
+assert math.isnan(float(rows[0]['dt_limit_x'])) and math.isnan(float(rows[0]['dt_limit_y']))
+assert all(0 < float(r['dt_limit_x']) < 2e-3 and math.isfinite(float(r['dt_limit_y'])) for r in rows[1:])
 prof = list(csv.DictReader(open(out + '/crater_profile.csv')))
 assert len(prof) == d['nx'] and max(float(p['depth']) for p in prof) == d['crater_depth_m']
 pts = list(csv.DictReader(open(out + '/projectile_outline.csv')))

@@ -10,6 +10,7 @@
 #include <cmath>
 #include <cstdio>
 #include <exception>
+#include <limits>
 #include <memory>
 #include <sstream>
 
@@ -45,7 +46,9 @@ const std::vector<std::string> kHistoryColumns = {"step",
                                                   "kinetic_energy",
                                                   "total_energy",
                                                   "mass_error_rel",
-                                                  "energy_error_rel"};
+                                                  "energy_error_rel",
+                                                  "dt_limit_x",
+                                                  "dt_limit_y"};
 
 toml::table totals_table(const ConservedTotals& t) {
   return toml::table{{"mass", t.mass},
@@ -193,7 +196,11 @@ RunReport run_problem(const Problem& problem, const RunOptions& opts) {
     // NaN compares false: keep it visible rather than silently keeping the old maximum.
     mass_err = std::isnan(me) ? me : std::max(mass_err, me);
     energy_err = std::isnan(ee) ? ee : std::max(energy_err, ee);
-    const std::array<double, 11> standard = {static_cast<double>(sim->steps()),
+    // Centre of the cell that set the last step's stability limit; NaN before the first step.
+    const TimestepLimit& lim = sim->last_limit();
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    const Mesh& mesh = sim->mesh();
+    const std::array<double, 13> standard = {static_cast<double>(sim->steps()),
                                              sim->time(),
                                              sim->last_dt(),
                                              c.mass,
@@ -203,7 +210,9 @@ RunReport run_problem(const Problem& problem, const RunOptions& opts) {
                                              c.kinetic_energy,
                                              c.total_energy(),
                                              me,
-                                             ee};
+                                             ee,
+                                             lim.i >= 0 ? mesh.x_cell(lim.i) : nan,
+                                             lim.j >= 0 ? mesh.y_cell(lim.j) : nan};
     std::copy(standard.begin(), standard.end(), row.begin());
     if (opts.history_values)
       opts.history_values(*sim, std::span<double>(row).subspan(standard.size()));

@@ -180,6 +180,7 @@ double Simulation::step(double t_stop) {
         state_.step, state_.time, lim.i, lim.j, "");
   hydro_step(dt);
   dt_ = dt;
+  last_limit_ = lim;
   state_.time += dt;
   ++state_.step;
   cell_updates_ += static_cast<double>(problem_.mesh.interior_cells());

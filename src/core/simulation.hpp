@@ -4,6 +4,7 @@
 #include <string>
 
 #include "core/workspace.hpp"
+#include "lagrange/timestep.hpp"
 #include "setup/problem.hpp"
 
 namespace crater {
@@ -49,6 +50,9 @@ class Simulation {
   [[nodiscard]] double time() const { return state_.time; }
   [[nodiscard]] long steps() const { return state_.step; }
   [[nodiscard]] double last_dt() const { return dt_; }
+  // The cell whose stability limit set the last step (i = j = -1 before the first step since
+  // start or restart).
+  [[nodiscard]] const TimestepLimit& last_limit() const { return last_limit_; }
   [[nodiscard]] ConservedTotals totals() const;
   // Interior cells updated so far, summed over steps (for ns per cell update).
   [[nodiscard]] double cell_updates() const { return cell_updates_; }
@@ -63,6 +67,7 @@ class Simulation {
   Workspace ws_;
   double dt_ = 0.0;
   double first_limit_ = 0.0;  // stability limit of the first step since start or restart
+  TimestepLimit last_limit_{0.0, -1, -1};
   static constexpr double kCollapseFraction = 1e-4;
   double cell_updates_ = 0.0;
 };
