@@ -1,5 +1,6 @@
 // Deck-driven conservation and determinism (examples/verification/blast_{disc_xy,sphere_rz}.toml):
-// a high-pressure gas region in a closed reflective box of another gas, planar and RZ. Mass and
+// a high-pressure gas region in a closed reflective box of another gas, planar and RZ; and solids
+// with void in mixed cells at the axis (sphere_into_plate.toml). Mass and
 // total energy must hold to 1e-10 relative (round-off accumulated over the steps), and the
 // fields must be bitwise identical with 1 and 2 OpenMP threads.
 #include <gtest/gtest.h>
@@ -50,6 +51,15 @@ TEST(VerificationConservation, BlastDiscPlanar) {
 TEST(VerificationConservation, BlastSphereRZ) {
   check_conservation("blast_sphere_rz.toml");
 }
+// Solids in mixed cells on the axis: the steel sphere into the graphite plate, void above
+// (sphere_into_plate.toml, 0.3 us). The nodal masses the momentum remap rebuilds at a wall must
+// match the cells'; while the ghost cells' own fluxes set them, the axis's mixed cells put the
+// total energy off by 1.6e-8 here (3.4e-11 with the fluxes set from the interior ones,
+// remap_momentum.cpp; the mass error is the same 3.4e-11).
+TEST(VerificationConservation, SolidsInMixedCellsOnTheAxisRZ) {
+  check_conservation("sphere_into_plate.toml");
+}
+
 TEST(VerificationConservation, BlastSphereRZWithHeatConduction) {
   const std::vector<double> off = check_conservation("blast_sphere_rz.toml");
   const std::vector<double> on = check_conservation("blast_sphere_rz.toml", kHeatConduction);

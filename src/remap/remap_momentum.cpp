@@ -49,6 +49,37 @@ void remap_momentum(Direction dir, const Problem& pb, State& s, Workspace& ws) {
       G[f] = g;
     }
 
+  // The nodal masses before the sweep are rebuilt from these fluxes (mpost - net node flux),
+  // and must equal those of the cells' masses, whose ghosts are copies of the first interior
+  // row or column for every boundary kind (fill_cell_ghosts). The ghost cells' own interface
+  // reconstruction need not reproduce that (in mixed cells it does not), so the ghost fluxes
+  // are set from the interior ones: across the sweep, the ghost row (column) carries a copy of
+  // the first interior one's; along it, at a reflective wall (zero flux through it), the ghost
+  // faces carry the mirror of the interior ones with the sign reversed. (With the ghosts' own
+  // fluxes, the boundary nodes' momentum update and KE balance were off wherever a mixed cell
+  // touched a wall: a crack in the one-cell-high planar spall plate drifted the total energy
+  // by 3.3e-3; with these, 8.5e-11.)
+  const auto& bcs = pb.boundaries;
+  const bool mirror_lo = bcs[is_x ? x_lo : y_lo].kind == BoundaryKind::reflective;
+  const bool mirror_hi = bcs[is_x ? x_hi : y_hi].kind == BoundaryKind::reflective;
+  const int n_along = is_x ? m.nx : m.ny;
+  auto face = [&](int along, int across) {
+    return is_x ? m.node(along, across) : m.node(across, along);
+  };
+  const int a0 = is_x ? gi0 : gj0, a1 = is_x ? gi1 : gj1;  // along the sweep
+  const int n_across = is_x ? m.ny : m.nx;
+#pragma omp parallel for schedule(static)
+  for (int a = a0; a <= a1; ++a) {
+    G[face(a, -1)] = G[face(a, 0)];
+    G[face(a, n_across)] = G[face(a, n_across - 1)];
+  }
+#pragma omp parallel for schedule(static)
+  for (int c = -1; c <= n_across; ++c)
+    for (int g = 1; g <= 2; ++g) {
+      if (mirror_lo) G[face(-g, c)] = -G[face(g, c)];
+      if (mirror_hi) G[face(n_along + g, c)] = -G[face(n_along - g, c)];
+    }
+
   // Post-sweep cell masses, ghosts from the boundary conditions.
   const auto ncell = static_cast<long>(m.cell_count());
   std::vector<double>& post = ws.cell_mass_post;
