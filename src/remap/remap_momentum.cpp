@@ -57,8 +57,9 @@ void remap_momentum(Direction dir, const Problem& pb, State& s, Workspace& ws) {
   // the first interior one's; along it, at a reflective wall (zero flux through it), the ghost
   // faces carry the mirror of the interior ones with the sign reversed. (With the ghosts' own
   // fluxes, the boundary nodes' momentum update and KE balance were off wherever a mixed cell
-  // touched a wall: a crack in the one-cell-high planar spall plate drifted the total energy
-  // by 3.3e-3; with these, 8.5e-11.)
+  // touched a wall: sphere_into_plate.toml, with mixed cells on the axis, lost 1.6e-8 of its
+  // energy in 0.3 us, now 3.4e-11; with cracks opened as void (branch crack-void) the
+  // one-cell-high planar spall plate drifted by 3.3e-3, now 8.5e-11.)
   const auto& bcs = pb.boundaries;
   const bool mirror_lo = bcs[is_x ? x_lo : y_lo].kind == BoundaryKind::reflective;
   const bool mirror_hi = bcs[is_x ? x_hi : y_hi].kind == BoundaryKind::reflective;
