@@ -22,7 +22,8 @@ namespace {
 
 const char* const kStandardHistory =
     "step,time,dt,mass,momentum_x,momentum_y,internal_energy,kinetic_energy,total_energy,"
-    "mass_error_rel,energy_error_rel,dt_limit_x,dt_limit_y";
+    "mass_error_rel,energy_error_rel,dt_limit_x,dt_limit_y,mass_out,energy_out,"
+    "mass_error_net_rel,energy_error_net_rel";
 
 std::string first_line(const fs::path& p) {
   std::ifstream in(p);

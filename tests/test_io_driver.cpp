@@ -117,7 +117,8 @@ TEST(IoDriver, CompletedRunWritesEveryOutput) {
   ASSERT_EQ(hist.size(), static_cast<std::size_t>(r.steps) + 2);
   EXPECT_EQ(hist[0],
             "step,time,dt,mass,momentum_x,momentum_y,internal_energy,kinetic_energy,total_energy,"
-            "mass_error_rel,energy_error_rel,dt_limit_x,dt_limit_y");
+            "mass_error_rel,energy_error_rel,dt_limit_x,dt_limit_y,mass_out,energy_out,"
+            "mass_error_net_rel,energy_error_net_rel");
   EXPECT_EQ(hist[1].substr(0, 4), "0,0,");
   EXPECT_EQ(hist.back().substr(0, hist.back().find(',')), std::to_string(r.steps));
 

@@ -13,7 +13,8 @@ namespace crater {
 namespace {
 
 // A 2D multi-material RZ problem with void: a dense gas sphere moving into a stiffened-gas layer
-// with strength and a spall criterion (so the solid arrays must be restored too).
+// with strength and a spall criterion (so the solid arrays must be restored too), three sides
+// open (so the boundary-flow totals must be restored too: 5e-7 of the mass leaves).
 const char* kDeck = R"(
 [problem]
 name = "restart"
@@ -50,6 +51,10 @@ radius = 0.2
 density = 5.0
 pressure = 1e6
 velocity = [0.0, -300.0]
+[boundaries]
+x_hi = "outflow"
+y_lo = "outflow"
+y_hi = "outflow"
 )";
 
 void expect_same_state(const State& a, const State& b) {
@@ -92,6 +97,8 @@ TEST(IoRestart, RestartedRunEndsBitwiseIdentical) {
   EXPECT_EQ(second.steps, full.steps);
   EXPECT_EQ(second.mass_error_rel, full.mass_error_rel);
   EXPECT_EQ(second.energy_error_rel, full.energy_error_rel);
+  EXPECT_EQ(second.mass_error_net_rel, full.mass_error_net_rel);
+  EXPECT_EQ(second.energy_error_net_rel, full.energy_error_net_rel);
 
   const io::Checkpoint a = io::read_checkpoint(whole / "checkpoint.h5", p);
   const io::Checkpoint b = io::read_checkpoint(parts / "checkpoint.h5", p);
@@ -100,6 +107,9 @@ TEST(IoRestart, RestartedRunEndsBitwiseIdentical) {
   for (double e : a.state.mat[2].eps_p) eps_max = std::max(eps_max, e);
   EXPECT_GT(eps_max, 1e-4);
   expect_same_state(a.state, b.state);
+  EXPECT_GT(a.state.mass_out, 0.0);
+  EXPECT_EQ(a.state.mass_out, b.state.mass_out);
+  EXPECT_EQ(a.state.energy_out, b.state.energy_out);
   EXPECT_EQ(a.last_dt, b.last_dt);
   // The interrupted run's directory holds the uninterrupted run's snapshots (times), plus the
   // one written when it stopped at step 37.

@@ -415,8 +415,8 @@ TEST_F(SweepCli, TwoByTwoProductMakesFourRunsAndResults) {
       (std::vector<std::string>{"run", "time.cfl", "objects.right.pressure", "status", "reason"}));
   // The summary's cost and conservation keys in their fixed order, then the rest sorted.
   std::vector<std::size_t> at;
-  for (const char* k :
-       {"steps", "t_end", "wall_s", "ns_per_cell_update", "mass_error_rel", "energy_error_rel"}) {
+  for (const char* k : {"steps", "t_end", "wall_s", "ns_per_cell_update", "mass_error_rel",
+                        "energy_error_rel", "energy_error_net_rel"}) {
     const auto it = std::find(header.begin(), header.end(), k);
     ASSERT_NE(it, header.end()) << k;
     at.push_back(static_cast<std::size_t>(it - header.begin()));

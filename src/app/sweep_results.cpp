@@ -32,6 +32,7 @@ constexpr std::array<std::string_view, 19> kKnownColumns = {
     "ns_per_cell_update",
     "mass_error_rel",
     "energy_error_rel",
+    "energy_error_net_rel",
 };
 
 }  // namespace

@@ -48,7 +48,11 @@ const std::vector<std::string> kHistoryColumns = {"step",
                                                   "mass_error_rel",
                                                   "energy_error_rel",
                                                   "dt_limit_x",
-                                                  "dt_limit_y"};
+                                                  "dt_limit_y",
+                                                  "mass_out",
+                                                  "energy_out",
+                                                  "mass_error_net_rel",
+                                                  "energy_error_net_rel"};
 
 toml::table totals_table(const ConservedTotals& t) {
   return toml::table{{"mass", t.mass},
@@ -127,6 +131,15 @@ double relative_change(double x, double x0) {
   return x0 != 0.0 ? d / std::abs(x0) : d;
 }
 
+double net_mass_error(const ConservedTotals& now, const ConservedTotals& initial) {
+  return relative_change(now.mass + now.mass_out, initial.mass + initial.mass_out);
+}
+
+double net_energy_error(const ConservedTotals& now, const ConservedTotals& initial) {
+  return relative_change(now.total_energy() + now.energy_out,
+                         initial.total_energy() + initial.energy_out);
+}
+
 namespace {
 
 // Each material's EOS and models with its parameter set and per-parameter tags (paper /
@@ -182,6 +195,7 @@ RunReport run_problem(const Problem& problem, const RunOptions& opts) {
 
   ConservedTotals initial, final_totals;
   double mass_err = 0.0, energy_err = 0.0;  // max over history rows
+  double mass_net_err = 0.0, energy_net_err = 0.0;
   double io_wall = 0.0;
   long last_history_step = -1, last_snapshot_step = -1;
   std::vector<double> row(history_columns.size());  // reused: no allocation per row
@@ -193,14 +207,17 @@ RunReport run_problem(const Problem& problem, const RunOptions& opts) {
     const ConservedTotals c = sim->totals();
     const double me = relative_change(c.mass, initial.mass);
     const double ee = relative_change(c.total_energy(), initial.total_energy());
+    const double mn = net_mass_error(c, initial), en = net_energy_error(c, initial);
     // NaN compares false: keep it visible rather than silently keeping the old maximum.
     mass_err = std::isnan(me) ? me : std::max(mass_err, me);
     energy_err = std::isnan(ee) ? ee : std::max(energy_err, ee);
+    mass_net_err = std::isnan(mn) ? mn : std::max(mass_net_err, mn);
+    energy_net_err = std::isnan(en) ? en : std::max(energy_net_err, en);
     // Centre of the cell that set the last step's stability limit; NaN before the first step.
     const TimestepLimit& lim = sim->last_limit();
     const double nan = std::numeric_limits<double>::quiet_NaN();
     const Mesh& mesh = sim->mesh();
-    const std::array<double, 13> standard = {static_cast<double>(sim->steps()),
+    const std::array<double, 17> standard = {static_cast<double>(sim->steps()),
                                              sim->time(),
                                              sim->last_dt(),
                                              c.mass,
@@ -212,7 +229,11 @@ RunReport run_problem(const Problem& problem, const RunOptions& opts) {
                                              me,
                                              ee,
                                              lim.i >= 0 ? mesh.x_cell(lim.i) : nan,
-                                             lim.j >= 0 ? mesh.y_cell(lim.j) : nan};
+                                             lim.j >= 0 ? mesh.y_cell(lim.j) : nan,
+                                             c.mass_out,
+                                             c.energy_out,
+                                             mn,
+                                             en};
     std::copy(standard.begin(), standard.end(), row.begin());
     if (opts.history_values)
       opts.history_values(*sim, std::span<double>(row).subspan(standard.size()));
@@ -230,7 +251,7 @@ RunReport run_problem(const Problem& problem, const RunOptions& opts) {
   auto record_checkpoint = [&] {
     if (!opts.checkpoints) return;
     const auto t0 = Clock::now();
-    io::RunBookkeeping run{initial, mass_err, energy_err, {}};
+    io::RunBookkeeping run{initial, mass_err, energy_err, mass_net_err, energy_net_err, {}};
     if (snaps) run.snapshots = snaps->snapshots();
     io::write_checkpoint(opts.outdir / "checkpoint.h5", *sim, run);
     io_wall += seconds_since(t0);
@@ -249,6 +270,8 @@ RunReport run_problem(const Problem& problem, const RunOptions& opts) {
         initial = ck.run.initial;
         mass_err = ck.run.mass_error_max;
         energy_err = ck.run.energy_error_max;
+        mass_net_err = ck.run.mass_error_net_max;
+        energy_net_err = ck.run.energy_error_net_max;
         if (continuing && snaps) snaps->resume(std::move(ck.run.snapshots));
       }
       updates_at_start = sim->cell_updates();
@@ -348,6 +371,8 @@ RunReport run_problem(const Problem& problem, const RunOptions& opts) {
       rep.wall_s > 0 ? rep.ns_per_cell_update * std::max(0.0, 1.0 - io_wall / rep.wall_s) : 0.0;
   rep.mass_error_rel = mass_err;
   rep.energy_error_rel = energy_err;
+  rep.mass_error_net_rel = mass_net_err;
+  rep.energy_error_net_rel = energy_net_err;
 
   toml::table diagnostics;
   if (sim)
@@ -392,6 +417,10 @@ RunReport run_problem(const Problem& problem, const RunOptions& opts) {
                 {"mass_error_rel_final", relative_change(final_totals.mass, initial.mass)},
                 {"energy_error_rel_final",
                  relative_change(final_totals.total_energy(), initial.total_energy())},
+                {"mass_out", final_totals.mass_out},
+                {"energy_out", final_totals.energy_out},
+                {"mass_error_net_rel", rep.mass_error_net_rel},
+                {"energy_error_net_rel", rep.energy_error_net_rel},
                 {"totals_initial", totals_table(initial)},
                 {"totals_final", totals_table(final_totals)},
                 {"history_rows", static_cast<int64_t>(history.rows())},
@@ -410,9 +439,10 @@ RunReport run_problem(const Problem& problem, const RunOptions& opts) {
     if (rep.status == "completed")
       std::printf(
           "completed: %ld steps, t = %.6g s, wall %.3g s, %.4g ns/cell-update, "
-          "mass err %.2e, energy err %.2e, output %s\n",
+          "mass err %.2e, energy err %.2e (net of boundary flow %.2e, %.2e), output %s\n",
           rep.steps, rep.t_end, rep.wall_s, rep.ns_per_cell_update, rep.mass_error_rel,
-          rep.energy_error_rel, opts.outdir.c_str());
+          rep.energy_error_rel, rep.mass_error_net_rel, rep.energy_error_net_rel,
+          opts.outdir.c_str());
     else
       std::printf("failed: step %ld, t = %.6g s: %s (output %s)\n", rep.steps, rep.t_end,
                   rep.reason.c_str(), opts.outdir.c_str());

@@ -57,15 +57,22 @@ struct RunReport {
   double ns_per_cell_update = 0.0;  // wall_s * threads * 1e9 / cell updates
   double mass_error_rel = 0.0;      // max over the history rows of |M(t) - M(0)| / |M(0)|
   double energy_error_rel = 0.0;    // same for total energy
+  // The same with what left through the boundary added back: M(t) + M_out(t) against M(0)
+  // (core/boundary_flow.hpp); equal to the above where no boundary is open.
+  double mass_error_net_rel = 0.0;
+  double energy_error_net_rel = 0.0;
 };
 
 // Runs `problem` to its t_end (or max_steps) writing outdir/{deck.resolved.toml, history.csv,
-// summary.json, fields.xdmf, snapshots/, checkpoint.h5}. A PhysicsError ends the run with status "failed"
-// (last snapshot and summary written, no exception). Any other exception (I/O, bad input) is
-// recorded as status "error" in summary.json when possible and rethrown.
+// summary.json, fields.xdmf, snapshots/, checkpoint.h5}. A PhysicsError ends the run with status
+// "failed" (last snapshot and summary written, no exception). Any other exception (I/O, bad input)
+// is recorded as status "error" in summary.json when possible and rethrown.
 RunReport run_problem(const Problem& problem, const RunOptions& opts);
 
 // |x - x0| / |x0|, or |x - x0| when x0 == 0 (a quantity that starts at zero has no scale).
 [[nodiscard]] double relative_change(double x, double x0);
+// relative_change of mass (total energy) plus what has left through the boundary.
+[[nodiscard]] double net_mass_error(const ConservedTotals& now, const ConservedTotals& initial);
+[[nodiscard]] double net_energy_error(const ConservedTotals& now, const ConservedTotals& initial);
 
 }  // namespace crater

@@ -13,6 +13,7 @@
 //     7. sweep 2: the same in the other direction, back to the fixed mesh volumes
 //     8. clean-up of tiny fractions; artificial heat conduction (optional); EOS and mixture
 //        for the next step
+#include "core/boundary_flow.hpp"
 #include "core/simulation.hpp"
 #include "lagrange/crack_opening.hpp"
 #include "lagrange/eos_update.hpp"
@@ -48,6 +49,7 @@ void Simulation::hydro_step(double dt) {
   accelerate(m, bc, s, dt, area_weighted, ws_);
   compute_face_fluxes(m, dt, s.u, s.v, ws_.u1, ws_.v1, ws_);
   compute_work_fluxes(m, dt, s.u, s.v, ws_.u1, ws_.v1, area_weighted, ws_);
+  add_boundary_work(problem_, ws_, s);
   lagrange_correct(mats, m, area_weighted, dt, s, ws_);
   if (ws_.has_strength) update_stresses(problem_, s, ws_, dt);
   if (problem_.numerics.pressure_relaxation) relax_pressures(problem_, s, ws_);
@@ -60,8 +62,10 @@ void Simulation::hydro_step(double dt) {
   const Direction first = x_first ? Direction::x : Direction::y;
   const Direction second = x_first ? Direction::y : Direction::x;
   remap_cells(first, false, problem_, s, ws_);
+  add_boundary_remap_flow(first, problem_, ws_, s);
   remap_momentum(first, problem_, s, ws_);
   remap_cells(second, true, problem_, s, ws_);
+  add_boundary_remap_flow(second, problem_, ws_, s);
   remap_momentum(second, problem_, s, ws_);
   clean_small_fractions(problem_, s);
   conduct_heat(m, problem_.numerics, dt, s, ws_);

@@ -227,6 +227,8 @@ ConservedTotals Simulation::totals() const {
   t.kinetic_energy = ke;
   t.momentum_x = px;
   t.momentum_y = py;
+  t.mass_out = state_.mass_out;
+  t.energy_out = state_.energy_out;
   return t;
 }
 

@@ -16,6 +16,10 @@ struct ConservedTotals {
   double momentum_y = 0.0;  // y (or z) momentum
   double internal_energy = 0.0;
   double kinetic_energy = 0.0;
+  // Cumulative flow out through the mesh boundary (core/boundary_flow.hpp); not part of the
+  // totals above, which are what the mesh holds.
+  double mass_out = 0.0;
+  double energy_out = 0.0;
   [[nodiscard]] double total_energy() const { return internal_energy + kinetic_energy; }
 };
 

@@ -53,6 +53,10 @@ void write_checkpoint(const std::filesystem::path& path, const Simulation& sim,
     h5::write_double_attr(file.id, "cell_updates", sim.cell_updates());
     h5::write_double_attr(file.id, "mass_error_max", run.mass_error_max);
     h5::write_double_attr(file.id, "energy_error_max", run.energy_error_max);
+    h5::write_double_attr(file.id, "mass_error_net_max", run.mass_error_net_max);
+    h5::write_double_attr(file.id, "energy_error_net_max", run.energy_error_net_max);
+    h5::write_double_attr(file.id, "mass_out", s.mass_out);
+    h5::write_double_attr(file.id, "energy_out", s.energy_out);
     const hsize_t nc = m.cell_count(), nn = m.node_count(), five = 5;
     const auto totals = totals_vector(run.initial);
     h5::write_dataset(file.id, "totals_initial", "", std::span(&five, 1), totals.data());
@@ -117,6 +121,14 @@ Checkpoint read_checkpoint(const std::filesystem::path& path, const Problem& pro
   c.cell_updates = h5::read_double_attr(file.id, "cell_updates");
   c.run.mass_error_max = h5::read_double_attr(file.id, "mass_error_max");
   c.run.energy_error_max = h5::read_double_attr(file.id, "energy_error_max");
+  // Absent in checkpoints written before the boundary-flow accounting: nothing counted yet.
+  auto optional_attr = [&](const char* key) {
+    return h5::has_attr(file.id, key) ? h5::read_double_attr(file.id, key) : 0.0;
+  };
+  c.run.mass_error_net_max = optional_attr("mass_error_net_max");
+  c.run.energy_error_net_max = optional_attr("energy_error_net_max");
+  s.mass_out = optional_attr("mass_out");
+  s.energy_out = optional_attr("energy_out");
   const auto t = h5::read_dataset(file.id, "totals_initial", 5);
   c.run.initial = {t[0], t[1], t[2], t[3], t[4]};
   s.u = h5::read_dataset(file.id, "u", m.node_count());

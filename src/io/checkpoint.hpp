@@ -14,6 +14,7 @@ namespace crater::io {
 struct RunBookkeeping {
   ConservedTotals initial;
   double mass_error_max = 0.0, energy_error_max = 0.0;
+  double mass_error_net_max = 0.0, energy_error_net_max = 0.0;
   std::vector<SnapshotRecord> snapshots;
 };
 

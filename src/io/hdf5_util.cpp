@@ -49,6 +49,12 @@ void write_double_attr(hid_t obj, const char* name, double value) {
 void write_int_attr(hid_t obj, const char* name, long long value) {
   write_scalar_attr(obj, name, H5T_STD_I64LE, H5T_NATIVE_INT64, static_cast<std::int64_t>(value));
 }
+bool has_attr(hid_t obj, const char* name) {
+  const htri_t rc = H5Aexists(obj, name);
+  check(rc, std::string("cannot query attribute ") + name);
+  return rc > 0;
+}
+
 double read_double_attr(hid_t obj, const char* name) {
   return read_scalar_attr<double>(obj, name, H5T_NATIVE_DOUBLE);
 }

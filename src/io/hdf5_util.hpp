@@ -24,6 +24,7 @@ void write_string_attr(hid_t obj, const char* name, const std::string& value);
 void write_double_attr(hid_t obj, const char* name, double value);
 void write_int_attr(hid_t obj, const char* name, long long value);
 [[nodiscard]] double read_double_attr(hid_t obj, const char* name);
+[[nodiscard]] bool has_attr(hid_t obj, const char* name);
 [[nodiscard]] long long read_int_attr(hid_t obj, const char* name);
 
 // A float64 dataset of shape `dims`, with a "units" attribute when `units` is not empty.

@@ -50,6 +50,9 @@ struct State {
 
   double time = 0.0;
   long step = 0;
+  // Mass and energy that have left through the mesh boundary since the start (outward
+  // positive; core/boundary_flow.hpp).
+  double mass_out = 0.0, energy_out = 0.0;
 
   void resize(std::size_t nmat, std::size_t ncells, std::size_t nnodes) {
     mat.resize(nmat);
