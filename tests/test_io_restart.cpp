@@ -14,7 +14,7 @@ namespace {
 
 // A 2D multi-material RZ problem with void: a dense gas sphere moving into a stiffened-gas layer
 // with strength and a spall criterion (so the solid arrays must be restored too), three sides
-// open (so the boundary-flow totals must be restored too: 5e-7 of the mass leaves).
+// open (so the boundary-flow totals must be restored too).
 const char* kDeck = R"(
 [problem]
 name = "restart"
@@ -107,7 +107,7 @@ TEST(IoRestart, RestartedRunEndsBitwiseIdentical) {
   for (double e : a.state.mat[2].eps_p) eps_max = std::max(eps_max, e);
   EXPECT_GT(eps_max, 1e-4);
   expect_same_state(a.state, b.state);
-  EXPECT_GT(a.state.mass_out, 0.0);
+  EXPECT_NE(a.state.mass_out, 0.0);  // mass crossed the open sides (here more came in)
   EXPECT_EQ(a.state.mass_out, b.state.mass_out);
   EXPECT_EQ(a.state.energy_out, b.state.energy_out);
   EXPECT_EQ(a.last_dt, b.last_dt);

@@ -45,6 +45,24 @@ TEST(VolumeShare, WithoutVoidByCompressibility) {
   EXPECT_NEAR(dv[2], -0.0025, kTol);
 }
 
+// A soft sliver (fraction 5e-5, modulus 1) in a stiff cell (modulus 1e4): its compressibility
+// weight is 5e-5 / 1 against (1 - 5e-5) / 1e4, a share of 0.3333444, so it would take 1.0e-4 of
+// a closing of 3e-4, twice its volume (a negative volume, and its mass and energy lost). Limited
+// to half its volume (2.5e-5), the stiff material takes the other 2.75e-4; the total is
+// unchanged.
+TEST(VolumeShare, SliverLosesAtMostHalfItsVolumeInOneShare) {
+  const Cell cell({0.0, 1.0 - 5e-5, 5e-5}, {0.0, 1e4, 1.0}, {0.0, 1.0, 0.0});
+  const auto dv = cell.share(-3e-4);
+  EXPECT_NEAR(dv[2], -2.5e-5, 1e-18);
+  EXPECT_NEAR(dv[1], -2.75e-4, 1e-18);
+  EXPECT_NEAR(dv[1] + dv[2], -3e-4, 1e-18);
+  // A closing it can take is shared by compressibility as before.
+  const double share = 5e-5 / (5e-5 + (1.0 - 5e-5) / 1e4);
+  const auto small = cell.share(-3e-5);
+  EXPECT_NEAR(small[2], -3e-5 * share, 1e-18);
+  EXPECT_NEAR(small[1], -3e-5 * (1.0 - share), 1e-18);
+}
+
 TEST(VolumeShare, ClosingVoidClosesBeforeCompressedMaterial) {
   const Cell cell({0.1, 0.9}, {0.0, 100.0}, {0.0, 1.0});
   auto dv = cell.share(-0.05);  // within the void's 0.1: all of it to the void

@@ -12,7 +12,7 @@ namespace {
 
 // The fixed leading order of the summary columns (issue #6): the crater and projectile
 // diagnostics, then the run's cost and conservation.
-constexpr std::array<std::string_view, 19> kKnownColumns = {
+constexpr std::array<std::string_view, 20> kKnownColumns = {
     "ppd_m",
     "ppd_over_dp",
     "crater_diameter_m",

@@ -46,6 +46,48 @@ inline CellShare cell_share(const State& s, std::size_t c, std::size_t nmat) {
   return cs;
 }
 
+// No material loses more than kMaxCompression of its volume in one share: a sliver whose
+// compressibility share of a closing cell exceeds its own volume (a failed, expanded graphite
+// sliver of fraction 5e-5 in a steel cell took 3.3 times its volume at 3500 m/s, EPP, 25 um)
+// would get a negative volume and vanish with its mass and energy (the run lost 2e-5 of its
+// energy in that step). What it cannot take goes to the others by their compressibility.
+// Applied where the compressibility part of the share closes the cell; a no-op unless a
+// material would pass the limit.
+constexpr double kMaxCompression = 0.5;
+
+inline void limit_compression(const CellShare& cs, const State& s, std::size_t c, std::size_t nmat,
+                              double V, std::array<double, kMaxMaterials>& dvm) {
+  std::array<bool, kMaxMaterials> capped{};
+  bool any = false;
+  for (std::size_t m = 1; m < nmat; ++m)
+    if (cs.phi[m] > 0.0 && dvm[m] < -kMaxCompression * s.mat[m].vf[c] * V) any = true;
+  if (!any) return;
+  const std::array<double, kMaxMaterials> unlimited = dvm;
+  // Each pass caps the materials past the limit and shares what they leave among the rest; a
+  // material capped stays capped, so at most nmat passes.
+  for (std::size_t pass = 1; pass < nmat; ++pass) {
+    double excess = 0.0, free_phi = 0.0;
+    for (std::size_t m = 1; m < nmat; ++m) {
+      if (cs.phi[m] <= 0.0) continue;
+      const double floor = -kMaxCompression * s.mat[m].vf[c] * V;
+      if (!capped[m] && dvm[m] < floor) {
+        capped[m] = true;
+        excess += dvm[m] - floor;
+        dvm[m] = floor;
+      }
+    }
+    for (std::size_t m = 1; m < nmat; ++m)
+      if (cs.phi[m] > 0.0 && !capped[m]) free_phi += cs.phi[m];
+    if (excess == 0.0) return;
+    if (free_phi <= 0.0) {  // every material at its limit: a compression no step can take
+      dvm = unlimited;
+      return;
+    }
+    for (std::size_t m = 1; m < nmat; ++m)
+      if (cs.phi[m] > 0.0 && !capped[m]) dvm[m] += excess * cs.phi[m] / free_phi;
+  }
+}
+
 // Volume change dvm[m] of each material (index 0 = void) for a cell volume change dV, given the
 // materials' pressures p_of(m). Without void: by compressibility. With void:
 //  1. a material whose pressure works with the change (compressed as the cell opens, in tension
@@ -105,6 +147,7 @@ inline void share_volume(const CellShare& cs, const State& s, std::size_t c, std
     rest -= dvm[0];
   }
   for (std::size_t m = 1; m < nmat; ++m) dvm[m] += cs.phi[m] * rest;
+  if (rest < 0.0) limit_compression(cs, s, c, nmat, V, dvm);
 }
 
 }  // namespace crater
