@@ -14,27 +14,23 @@ bool open_side(const Problem& pb, Side side) {
 
 void add_boundary_work(const Problem& pb, const Workspace& ws, State& s) {
   const Mesh& m = pb.mesh;
-  const bool dev = ws.has_strength;
   double work = 0.0;  // done by the mesh's material on what is outside it
-  // x faces: node(i, j) is the face at x_node(i) of row j; outward volume +flux at x_hi.
-  for (const Side side : {x_lo, x_hi}) {
-    if (!open_side(pb, side)) continue;
-    const int i = side == x_lo ? 0 : m.nx, ic = side == x_lo ? 0 : m.nx - 1;
-    const double out = side == x_lo ? -1.0 : 1.0;
-    for (int j = 0; j < m.ny; ++j) {
-      const std::size_t c = m.cell(ic, j);
-      const double snn = dev ? ws.dev_xx[c] : 0.0;
-      work += (ws.p_force[c] + ws.q_x[c] - snn) * out * ws.vol_flux_x[m.node(i, j)];
-    }
-  }
-  for (const Side side : {y_lo, y_hi}) {
-    if (!open_side(pb, side)) continue;
-    const int j = side == y_lo ? 0 : m.ny, jc = side == y_lo ? 0 : m.ny - 1;
-    const double out = side == y_lo ? -1.0 : 1.0;
-    for (int i = 0; i < m.nx; ++i) {
-      const std::size_t c = m.cell(i, jc);
-      const double snn = dev ? ws.dev_yy[c] : 0.0;
-      work += (ws.p_force[c] + ws.q_y[c] - snn) * out * ws.vol_flux_y[m.node(i, j)];
+  // The faces normal to x (node(i, j): the face at x_node(i) of row j) or to y; the outward
+  // volume is +flux on the high side.
+  for (const bool is_x : {true, false}) {
+    const std::vector<double>& q = is_x ? ws.q_x : ws.q_y;
+    const std::vector<double>& snn = is_x ? ws.dev_xx : ws.dev_yy;  // empty without strength
+    const std::vector<double>& flux = is_x ? ws.vol_flux_x : ws.vol_flux_y;
+    const int n_across = is_x ? m.ny : m.nx, at_hi = is_x ? m.nx : m.ny;
+    for (const bool high : {false, true}) {
+      if (!open_side(pb, is_x ? (high ? x_hi : x_lo) : (high ? y_hi : y_lo))) continue;
+      const int b = high ? at_hi : 0, bc = high ? at_hi - 1 : 0;
+      const double out = high ? 1.0 : -1.0;
+      for (int a = 0; a < n_across; ++a) {
+        const std::size_t c = is_x ? m.cell(bc, a) : m.cell(a, bc);
+        const double s_nn = ws.has_strength ? snn[c] : 0.0;
+        work += (ws.p_force[c] + q[c] - s_nn) * out * flux[is_x ? m.node(b, a) : m.node(a, b)];
+      }
     }
   }
   s.energy_out += work;
