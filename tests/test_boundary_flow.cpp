@@ -72,5 +72,19 @@ TEST(BoundaryFlow, UniformInflowThroughAMovingSideIsExact) {
   EXPECT_LE(r.net_energy, 1e-12);
 }
 
+// The same plate sheared by its x_hi side (fixed velocity u = 0, v = 20 m/s; y sides open so the
+// nodes may move along y): no mass crosses, the side does work through its shear traction
+// only, -s_xy v A dt. 1.9 % of E0 comes in (an elastic shear wave, then yielding); the balance
+// closes to 3.5e-8 of E0 (measured), bound 1e-6.
+TEST(BoundaryFlow, ShearingSideWorksThroughItsTraction) {
+  const Balance r =
+      run_balance("ep_piston.toml", {"boundaries.x_hi={kind=\"fixed_velocity\",u=0.0,v=20.0}",
+                                     "boundaries.y_lo=outflow", "boundaries.y_hi=outflow"});
+  EXPECT_LE(r.gross_mass, 1e-13);
+  EXPECT_GT(r.gross_energy, 1e-2);
+  EXPECT_LT(r.energy_out, 0.0);  // work done on the plate
+  EXPECT_LE(r.net_energy, 1e-6);
+}
+
 }  // namespace
 }  // namespace crater

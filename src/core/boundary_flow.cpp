@@ -12,7 +12,7 @@ bool open_side(const Problem& pb, Side side) {
 
 }  // namespace
 
-void add_boundary_work(const Problem& pb, const Workspace& ws, State& s) {
+void add_boundary_work(const Problem& pb, const Workspace& ws, double dt, State& s) {
   const Mesh& m = pb.mesh;
   double work = 0.0;  // done by the mesh's material on what is outside it
   // The faces normal to x (node(i, j): the face at x_node(i) of row j) or to y; the outward
@@ -28,8 +28,17 @@ void add_boundary_work(const Problem& pb, const Workspace& ws, State& s) {
       const double out = high ? 1.0 : -1.0;
       for (int a = 0; a < n_across; ++a) {
         const std::size_t c = is_x ? m.cell(bc, a) : m.cell(a, bc);
+        const std::size_t f = is_x ? m.node(b, a) : m.node(a, b);
         const double s_nn = ws.has_strength ? snn[c] : 0.0;
-        work += (ws.p_force[c] + q[c] - s_nn) * out * flux[is_x ? m.node(b, a) : m.node(a, b)];
+        work += (ws.p_force[c] + q[c] - s_nn) * out * flux[f];
+        if (!ws.has_strength) continue;
+        // The shear traction's work on the tangential velocity, time-centred at the face.
+        const std::size_t f1 = is_x ? m.node(b, a + 1) : m.node(a + 1, b);
+        const std::vector<double>& ut0 = is_x ? s.v : s.u;
+        const std::vector<double>& ut1 = is_x ? ws.v1 : ws.u1;
+        const double ut = 0.25 * (ut0[f] + ut0[f1] + ut1[f] + ut1[f1]);
+        const double area = is_x ? m.area_x[f] : m.area_y[f];
+        work -= out * ws.dev_xy[c] * ut * area * dt;
       }
     }
   }

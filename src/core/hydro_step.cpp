@@ -49,7 +49,7 @@ void Simulation::hydro_step(double dt) {
   accelerate(m, bc, s, dt, area_weighted, ws_);
   compute_face_fluxes(m, dt, s.u, s.v, ws_.u1, ws_.v1, ws_);
   compute_work_fluxes(m, dt, s.u, s.v, ws_.u1, ws_.v1, area_weighted, ws_);
-  add_boundary_work(problem_, ws_, s);
+  add_boundary_work(problem_, ws_, dt, s);
   lagrange_correct(mats, m, area_weighted, dt, s, ws_);
   if (ws_.has_strength) update_stresses(problem_, s, ws_, dt);
   if (problem_.numerics.pressure_relaxation) relax_pressures(problem_, s, ws_);
