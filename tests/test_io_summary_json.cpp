@@ -29,11 +29,13 @@ TEST(IoSummaryJson, DoublesRoundTripExactly) {
   const double values[] = {0.1,   1.0 / 3.0, 2.0 / 3.0 * 1e-7,        6.02214076e23,
                            1e300, 5e-324,    2.2250738585072014e-308, -123456.78901234567,
                            0.0,   -0.0};
+  // Built with append, not "v" + to_string(k): g++ 12 warns falsely (-Wrestrict) on that at -O3.
+  const auto key = [](std::size_t k) { return std::string("v").append(std::to_string(k)); };
   toml::table t;
-  for (std::size_t k = 0; k < std::size(values); ++k) t.insert("v" + std::to_string(k), values[k]);
+  for (std::size_t k = 0; k < std::size(values); ++k) t.insert(key(k), values[k]);
   const std::string json = crater::io::to_json(t);
   for (std::size_t k = 0; k < std::size(values); ++k) {
-    const std::string raw = raw_value(json, "v" + std::to_string(k));
+    const std::string raw = raw_value(json, key(k));
     ASSERT_FALSE(raw.empty()) << json;
     const double back = std::strtod(raw.c_str(), nullptr);
     EXPECT_EQ(back, values[k]) << raw;  // bit-exact (0.0 == -0.0 is checked by sign below)
