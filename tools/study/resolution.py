@@ -56,16 +56,16 @@ def series(sweep, column):
 
 
 def peak_and_fall(values, fall_speed):
-    """(speed of the maximum, value at the largest speed <= fall_speed / maximum); NaNs when
-    there is nothing to compare."""
+    """(speed of the maximum, the largest speed <= fall_speed, its value / the maximum); NaNs
+    where there is nothing to compare."""
     finite = {v: f for v, f in values.items() if math.isfinite(f)}
     if not finite:
-        return math.nan, math.nan
+        return math.nan, math.nan, math.nan
     v_peak = max(finite, key=lambda v: finite[v])
     before = [v for v in finite if v <= fall_speed]
     if not before or finite[v_peak] == 0.0:
-        return v_peak, math.nan
-    return v_peak, finite[max(before)] / finite[v_peak]
+        return v_peak, math.nan, math.nan
+    return v_peak, max(before), finite[max(before)] / finite[v_peak]
 
 
 def observed_order(coarse, medium, fine):
@@ -103,12 +103,14 @@ def table(sizes, data, column, band, fall_speed):
     for v in speeds:
         lines.append(f"| {v:g} | " + " | ".join(fmt(d.get(v, math.nan)) for d in data) + " |")
     lines += ["", f"| cell size | maximum at (m/s) | inside {band[0]:g}–{band[1]:g} | "
-              f"value at {fall_speed:g} / maximum | below {FALL_FRACTION:g} |", "|---|---|---|---|---|"]
+              f"fall read at (m/s, <= {fall_speed:g}) | value there / maximum | "
+              f"below {FALL_FRACTION:g} |", "|---|---|---|---|---|---|"]
     for h, d in zip(sizes, data):
-        v_peak, fall = peak_and_fall(d, fall_speed)
+        v_peak, v_fall, fall = peak_and_fall(d, fall_speed)
         inside = "yes" if band[0] <= v_peak <= band[1] else "no"
         below = "yes" if math.isfinite(fall) and fall < FALL_FRACTION else "no"
-        lines.append(f"| {um(h)} | {fmt(v_peak, '{:g}')} | {inside} | {fmt(fall)} | {below} |")
+        lines.append(f"| {um(h)} | {fmt(v_peak, '{:g}')} | {inside} | {fmt(v_fall, '{:g}')} | "
+                     f"{fmt(fall)} | {below} |")
     for i, j, k in halving_triples(sizes):
         lines += ["", f"Observed order of convergence from {um(sizes[i])}, {um(sizes[j])}, "
                   f"{um(sizes[k])}:", "", "| speed (m/s) | p |", "|---|---|"]

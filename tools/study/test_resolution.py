@@ -77,7 +77,7 @@ class Resolution(unittest.TestCase):
         self.assertIn("ppd_over_dp, 50 µm | ppd_over_dp, 25 µm | ppd_over_dp, 12.5 µm", lines[0])
         # Finest mesh: maximum at 2000 (inside 1700-2700), 3500 at exactly fake/fake.
         fall = fake(12.5e-6, 3500) / fake(12.5e-6, 2000)
-        self.assertIn(f"| 12.5 µm | 2000 | yes | {fall:.3f} | yes |", lines)
+        self.assertIn(f"| 12.5 µm | 2000 | yes | 3500 | {fall:.3f} | yes |", lines)
         # The order table's rows: the last occurrence of each speed's row.
         for v in SPEEDS:
             self.assertEqual([l for l in lines if l.startswith(f"| {v} |")][-1],
@@ -89,7 +89,7 @@ class Resolution(unittest.TestCase):
         self.assertEqual(rc, 0)
         # At 50 um the maximum is at 2685 (not in 1700-2000); the largest speed <= 2500 is 2000.
         fall = fake(50e-6, 2000) / fake(50e-6, 2685)
-        self.assertIn(f"| 50 µm | 2685 | no | {fall:.3f} | no |", out)
+        self.assertIn(f"| 50 µm | 2685 | no | 2000 | {fall:.3f} | no |", out)
         self.assertNotIn("Observed order", out)
 
     def test_failed_run_is_left_out(self):
