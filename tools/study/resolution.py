@@ -28,6 +28,8 @@ sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import figures  # noqa: E402
 
 CELL_SIZE = "mesh.cell_size"
+LABELS = {"ppd_over_dp": "PPD / $d_p$", "crater_diameter_over_dp": "crater diameter / $d_p$",
+          "crater_volume_over_vp": "crater volume / $v_p$"}
 # Issue #5's acceptance: the maximum falls below this fraction of itself by the fall speed.
 FALL_FRACTION = 0.75
 
@@ -121,7 +123,7 @@ def table(sizes, data, column, band, fall_speed):
     return "\n".join(lines) + "\n"
 
 
-def figure(sizes, data, column, path):
+def figure(sizes, data, column, title, path):
     fig, ax = plt.subplots(figsize=(8.5, 4.8))
     speeds = [v for d in data for v in d]
     lo, hi = min(speeds), max(speeds)
@@ -132,7 +134,8 @@ def figure(sizes, data, column, path):
         ax.plot(v, [d[s] for s in v], marker="osD^v"[n % 5], ms=4, color=f"C{n % 10}",
                 label=f"{um(h)} cells")
     ax.set_xlabel("impact velocity (m/s)")
-    ax.set_ylabel(column)
+    ax.set_ylabel(LABELS.get(column, column))
+    ax.set_title(title, fontsize=10)
     ax.grid(alpha=0.3)
     ax.legend(fontsize=8, loc="lower right")
     fig.tight_layout()
@@ -176,7 +179,9 @@ def main(argv=None):
         if not any(math.isfinite(x) for d in data for x in d.values()):
             figures.warn("no completed run; no figure")
         else:
-            figure(sizes, data, a.column, a.figure)
+            first = next((r for _, sw in sized for r in sw.runs), None)
+            title = figures.variant_label(first, []) if first else ""
+            figure(sizes, data, a.column, title, a.figure)
     return 0
 
 
