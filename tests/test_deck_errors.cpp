@@ -62,6 +62,8 @@ TEST(DeckErrors, WrongType) {
 TEST(DeckErrors, OutOfRangeGivesAllowedRange) {
   expect_error(kBase + "[numerics]\nvf_min = 0.5\n",
                {"deck.toml:14:", "numerics.vf_min = 0.5", "out of range", "[0, 0.1]"});
+  expect_error(kBase + "[numerics]\nrho_min_fraction = -1e-3\n",
+               {"deck.toml:14:", "numerics.rho_min_fraction = -0.001", "out of range", "[0, 0.1]"});
   expect_error(kBase + "[numerics]\nheat_linear = -0.1\n",
                {"deck.toml:14:", "numerics.heat_linear = -0.1", "out of range", "[0, 2]"});
   expect_error(kBase + "[numerics]\nheat_quadratic = 3.0\n",

@@ -200,6 +200,7 @@ void read_numerics(TableReader r, Numerics& n) {
   n.q_expansion_interface_cells = static_cast<int>(
       r.integer("q_expansion_interface_cells", n.q_expansion_interface_cells, 1, 8));
   n.vf_min = r.number("vf_min", n.vf_min, Range::closed(0.0, 0.1));
+  n.rho_min_fraction = r.number("rho_min_fraction", n.rho_min_fraction, Range::closed(0.0, 0.1));
   const char* mixed_now = n.mixed_strain == MixedStrain::compliance ? "compliance"
                           : n.mixed_strain == MixedStrain::laminate ? "laminate"
                                                                     : "equal";
