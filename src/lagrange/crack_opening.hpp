@@ -6,7 +6,7 @@
 // (material_response.hpp clamps it), so the volume it hands over does no work. This is what CTH
 // does in fractured cells; without it a failed solid stretches as a continuum of ever lower
 // density, which the remap mixes back with intact material, and its 4 G / (3 rho) shear term sets
-// a tiny time step (docs/study.md, session 7).
+// a tiny time step (docs/study_history.md, session 7).
 #include <cstddef>
 
 #include "setup/problem.hpp"
