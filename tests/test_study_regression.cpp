@@ -11,6 +11,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -140,6 +141,24 @@ TEST(StudyRegression, ProjectileFailureThresholdAt25um) {
   ASSERT_EQ(s.failed.size(), speeds.size());
   for (std::size_t k = 0; k < speeds.size(); ++k)
     EXPECT_EQ(s.failed[k], speeds[k] >= 3200.0) << speeds[k] << " m/s";
+  fs::remove_all(base);
+}
+
+// EPP steel at 4500 m/s at the paper's 12.5 um stopped at 0.31 us with a NaN (session 10): a
+// failed graphite fraction of 0.5 % in a steel cell, given every opening of its cell by the
+// compressibility share (zero sound speed), had thinned to 1.8e-30 kg/m^3. The dust clean-up
+// (numerics.rho_min_fraction, remap/cleanup.hpp) turns it into void; the run must pass that
+// point and keep its energy (measured net error 1.8e-10 at 0.4 us; the bound leaves four orders
+// for round-off and what the sides let through).
+TEST(StudyRegression, EppAt4500PassesTheDustAt12um) {
+  const fs::path base = scratch("dust");
+  const auto rows = sweep(base / "run", "--param objects.projectile.speed=4500",
+                          "--set objects.projectile.material=steel_52100_epp "
+                          "--set mesh.cell_size=12.5e-6 --set time.end=4e-7");
+  ASSERT_EQ(rows.size(), 1u);
+  ASSERT_EQ(rows[0].v.at("status"), "completed") << rows[0].v.at("reason");
+  EXPECT_DOUBLE_EQ(rows[0].num("t_end"), 4e-7);
+  EXPECT_LT(std::abs(rows[0].num("energy_error_net_rel")), 1e-6);
   fs::remove_all(base);
 }
 
