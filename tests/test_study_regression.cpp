@@ -165,7 +165,9 @@ TEST(StudyRegression, EppAt4500PassesTheDustAt12um) {
 // The finding crater does NOT reproduce yet (known failure, docs/study.md; the tolerances are the
 // issue's): the PPD maximum between 1700 and 2700 m/s with a fall below 75 % of it by 3500 m/s.
 // At 25 um (session 8, 4.5 us) the PPD/d_p is 5.67, 5.93, 6.04, 6.21, 6.18 at 2000, 2685, 3000,
-// 3200, 3500 m/s: the maximum is at 3200 m/s and 3500 m/s is at 99.6 % of it.
+// 3200, 3500 m/s: the maximum is at 3200 m/s and 3500 m/s is at 99.6 % of it (the same in
+// session 10). At the paper's 12.5 um the maximum is at 2000 m/s, inside the band, and 3500 m/s
+// is at 93 % of it (JC; EPP 97 %): the fall, not the peak, is what is missing there.
 TEST(StudyRegression, DISABLED_PpdPeakBetween1700And2700AndFallBy3500At25um) {
   const fs::path base = scratch("peak");
   const std::vector<double> speeds = {1100, 1800, 2300, 2685, 3200, 3500};
