@@ -82,8 +82,9 @@ struct Numerics {
   // Fractions below this are cleaned conservatively (mass and energy kept; the sliver's
   // volume changes material, so keep it small: 1e-9 keeps material volumes to ~1e-12).
   double vf_min = 1e-9;
-  // A material below this fraction of its reference density is dust: its volume becomes void,
-  // its mass and energy go to the cell's largest other material (remap/cleanup.hpp). 0 = off.
+  // A failed solid below this fraction of its reference density is dust: its volume becomes
+  // void, its mass and energy go to the cell's largest other material (remap/cleanup.hpp).
+  // Fluids and intact solids are never dust. 0 = off.
   double rho_min_fraction = 1e-3;
   MixedStrain mixed_strain = MixedStrain::equal;
   bool pressure_relaxation = true;  // relax mixed-cell pressures toward equilibrium
