@@ -6,6 +6,7 @@
 #include "lagrange/deviatoric_rate.hpp"
 #include "lagrange/material_response.hpp"
 #include "lagrange/strain_partition.hpp"
+#include "materials/damage/spall.hpp"
 #include "materials/strength/radial_return.hpp"
 #include "state/boundary.hpp"
 
@@ -64,9 +65,10 @@ void update_stresses_with(const Problem& pb, State& s, const Workspace& ws, doub
     strength::StressDeviator dev{ms.sxx[c], ms.syy[c], ms.sxy[c]};
     ms.eps_p[c] += trial_and_return(md.G, md.Y, kin, dt, dev).deps_p;
     ms.eps_rate[c] = kin.rate;
-    // Damage: failure above the spall strength; failed material keeps no tension.
-    const bool tension_failure =
-        strength::first_principal_stress(dev, ms.p[c]) > mat.spall_strength;
+    // Damage: failure above the cell's tensile capacity (materials/damage/spall.hpp); failed
+    // material keeps no tension.
+    const bool tension_failure = damage::spall_fails(strength::first_principal_stress(dev, ms.p[c]),
+                                                     mat.spall_strength, ms.damage[c]);
     if (tension_failure) ms.damage[c] = 1.0;
     if (is_failed(ms.damage[c]) && (tension_failure || ms.p[c] <= 0.0)) dev = {};
     ms.sxx[c] = dev.xx;

@@ -1,0 +1,41 @@
+// The spall criterion with a cell's failed mass fraction (materials/damage/spall.hpp), against
+// hand values: capacity = (1 - D) Sigma below D = 1/2, Sigma for failed cells.
+#include <gtest/gtest.h>
+
+#include <limits>
+
+#include "materials/damage/spall.hpp"
+
+namespace crater {
+namespace {
+
+constexpr double kSigma = 6e9;  // the paper's steel spall strength
+
+TEST(DamageSpall, IntactCellHasTheFullSpallStrength) {
+  EXPECT_DOUBLE_EQ(damage::tensile_capacity(kSigma, 0.0), 6e9);
+  EXPECT_TRUE(damage::spall_fails(6.1e9, kSigma, 0.0));
+  EXPECT_FALSE(damage::spall_fails(5.9e9, kSigma, 0.0));
+}
+
+TEST(DamageSpall, PartlyFailedCellCarriesTensionOnItsIntactFraction) {
+  // 30 % of the cell's mass failed: the intact 70 % breaks at 0.7 x 6 GPa = 4.2 GPa.
+  EXPECT_DOUBLE_EQ(damage::tensile_capacity(kSigma, 0.3), 4.2e9);
+  EXPECT_TRUE(damage::spall_fails(4.5e9, kSigma, 0.3));
+  EXPECT_FALSE(damage::spall_fails(4.0e9, kSigma, 0.3));
+  // Just below the failed threshold: half the strength.
+  EXPECT_NEAR(damage::tensile_capacity(kSigma, 0.4999), 3.0006e9, 1.0);
+}
+
+TEST(DamageSpall, FailedCellKeepsTheMaterialsValue) {
+  // D >= 1/2 carries no tension anyway (stress_update zeroes it); the criterion only re-sets D.
+  EXPECT_DOUBLE_EQ(damage::tensile_capacity(kSigma, 0.5), 6e9);
+  EXPECT_DOUBLE_EQ(damage::tensile_capacity(kSigma, 1.0), 6e9);
+}
+
+TEST(DamageSpall, NoCriterionNeverFails) {
+  const double none = std::numeric_limits<double>::infinity();
+  for (double d : {0.0, 0.3, 0.7, 1.0}) EXPECT_FALSE(damage::spall_fails(1e30, none, d)) << d;
+}
+
+}  // namespace
+}  // namespace crater
