@@ -72,6 +72,7 @@ std::vector<Row> sweep(const fs::path& dir, const std::string& params,
 
 struct SpeedSweep {
   std::vector<double> speeds, ppd, diam;
+  std::vector<double> damaged;  // failed mass fraction of the projectile at the end
   std::vector<bool> failed;
 };
 
@@ -92,6 +93,7 @@ SpeedSweep speed_sweep(const fs::path& dir, const std::vector<double>& speeds,
     out.ppd.push_back(r.num("ppd_over_dp"));
     out.diam.push_back(r.num("crater_diameter_over_dp"));
     out.failed.push_back(r.v.at("projectile_failed") == "true");
+    out.damaged.push_back(r.num("projectile_damaged_mass_fraction"));
     std::printf(
         "[study] %5.0f m/s: PPD/d_p %.3f, crater D/d_p %.3f, projectile %s (damaged %.3f)\n",
         r.num("objects.projectile.speed"), out.ppd.back(), out.diam.back(),
@@ -141,6 +143,10 @@ TEST(StudyRegression, ProjectileFailureThresholdAt25um) {
   ASSERT_EQ(s.failed.size(), speeds.size());
   for (std::size_t k = 0; k < speeds.size(); ++k)
     EXPECT_EQ(s.failed[k], speeds[k] >= 3200.0) << speeds[k] << " m/s";
+  // Failed steel stays failed (materials/damage/spall.hpp: a partly failed cell breaks at
+  // (1 - D) Sigma_st): at 3500 m/s 3.6 % of the projectile's mass is failed at 1.5 us, of 7.9 %
+  // at the peak. With Sigma_st whatever D (before session 12) the remap healed it to 5e-8.
+  EXPECT_GT(s.damaged[3], 0.01) << "3500 m/s: failed mass fraction at 1.5 us";
   fs::remove_all(base);
 }
 
