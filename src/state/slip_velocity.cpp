@@ -87,6 +87,24 @@ void cell_side_masses(const Mesh& m, const State& s, const std::vector<char>& si
   }
 }
 
+namespace {
+
+// Node (i, j)'s mass and its projectile side's, a quarter of each of its four cells' (the
+// nodal masses the remap uses).
+void node_side_masses(const Mesh& m, const State& s, const std::vector<char>& side, int i, int j,
+                      double& total, double& projectile) {
+  total = projectile = 0.0;
+  for (int b = -1; b <= 0; ++b)
+    for (int a = -1; a <= 0; ++a) {
+      double ct, cp;
+      cell_side_masses(m, s, side, i + a, j + b, ct, cp);
+      total += 0.25 * ct;
+      projectile += 0.25 * cp;
+    }
+}
+
+}  // namespace
+
 void side_cell_masses(const Problem& pb, const State& s, std::vector<double>& total,
                       std::vector<double>& projectile) {
   const Mesh& m = pb.mesh;
@@ -114,13 +132,10 @@ void merge_side_mass_changes(const Problem& pb, const std::vector<double>& total
       node_heat[n] = 0.0;
       const double du = s.slip_u[n], dv = s.slip_v[n];
       if (du == 0.0 && dv == 0.0) continue;
-      double m0 = 0.0, p0 = 0.0, m1 = 0.0, p1 = 0.0;
+      double m0 = 0.0, p0 = 0.0, m1, p1;
+      node_side_masses(m, s, side, i, j, m1, p1);
       for (int b = -1; b <= 0; ++b)
         for (int a = -1; a <= 0; ++a) {
-          double mt, mp;
-          cell_side_masses(m, s, side, i + a, j + b, mt, mp);
-          m1 += 0.25 * mt;
-          p1 += 0.25 * mp;
           if (i + a < 0 || j + b < 0 || i + a >= m.nx || j + b >= m.ny) continue;
           const std::size_t c = m.cell(i + a, j + b);
           m0 += 0.25 * total_before[c];
@@ -170,14 +185,8 @@ double slip_kinetic_energy(const Problem& pb, const State& s) {
       const std::size_t n = m.node(i, j);
       const double d2 = s.slip_u[n] * s.slip_u[n] + s.slip_v[n] * s.slip_v[n];
       if (d2 == 0.0) continue;
-      double total = 0.0, mp = 0.0;
-      for (int b = -1; b <= 0; ++b)
-        for (int a = -1; a <= 0; ++a) {
-          double ct, cp;
-          cell_side_masses(m, s, side, i + a, j + b, ct, cp);
-          total += 0.25 * ct;
-          mp += 0.25 * cp;
-        }
+      double total, mp;
+      node_side_masses(m, s, side, i, j, total, mp);
       const double mt = total - mp;
       if (mp > 0.0 && mt > 0.0) ke += 0.5 * mp * mt / total * d2;
     }

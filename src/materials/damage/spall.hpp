@@ -11,7 +11,6 @@
 // the study's 3500 m/s projectile, 4.9 % of its mass failed at the peak, ended with none
 // (25 um). Failed cells (D >= 1/2) carry no tension at all and keep the material's own value
 // here, so the criterion there is the one of an intact cell (it only re-sets D = 1).
-#include <cmath>
 
 #include "state/state.hpp"
 
