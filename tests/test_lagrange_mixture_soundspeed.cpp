@@ -71,5 +71,39 @@ TEST(MixtureSoundSpeed, PureSolidCellKeepsItsLongitudinalSpeed) {
   EXPECT_NEAR(t.s.soundspeed[t.c], 5880.6, 0.1);
 }
 
+// Loose debris: a failed solid expanded below a quarter of its zero-pressure density (here the
+// graphite's reference density, 2265 kg/m^3, at e = 0) carries no stress and no step can more
+// than double its density, so it does not limit the step. Intact at 5 kg/m^3 its shear term is
+// 4 G / (3 rho) = 4 * 10e9 / (3 * 5) = 2.667e9 m^2/s^2, c = 51 640 m/s; failed, nothing.
+struct DebrisCell : SliverCell {
+  explicit DebrisCell(double rho, double damage) {
+    s.mat[steel].vf[c] = 0.0;
+    s.mat[graphite].vf[c] = 1.0;
+    s.mat[graphite].rho[c] = rho;
+    s.mat[graphite].damage[c] = damage;
+    update_mixture(pb.materials, pb.mesh, s);
+  }
+};
+
+TEST(MixtureSoundSpeed, LooseFailedDebrisDoesNotSetTheSpeed) {
+  const DebrisCell intact(5.0, 0.0);
+  EXPECT_NEAR(intact.s.soundspeed[intact.c], 51640.0, 1.0);
+  const DebrisCell failed(5.0, 1.0);
+  EXPECT_EQ(failed.s.soundspeed[failed.c], 0.0);
+  // In compression (p > 0) the same failed material is in contact again and counts.
+  DebrisCell pressed(5.0, 1.0);
+  pressed.s.mat[pressed.graphite].p[pressed.c] = 1e5;
+  update_mixture(pressed.pb.materials, pressed.pb.mesh, pressed.s);
+  EXPECT_NEAR(pressed.s.soundspeed[pressed.c], 51640.0, 1.0);
+}
+
+TEST(MixtureSoundSpeed, FailedSolidAboveAQuarterOfItsZeroPressureDensityCounts) {
+  // 0.26 x 2265 = 588.9 kg/m^3: 4 G / (3 rho) = 4e10 / 1766.7 = 2.2641e7, c = 4758 m/s.
+  const DebrisCell near(0.26 * 2265.0, 1.0);
+  EXPECT_NEAR(near.s.soundspeed[near.c], 4758.3, 0.5);
+  const DebrisCell below(0.24 * 2265.0, 1.0);
+  EXPECT_EQ(below.s.soundspeed[below.c], 0.0);
+}
+
 }  // namespace
 }  // namespace crater

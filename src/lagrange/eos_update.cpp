@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "lagrange/crack_opening.hpp"
 #include "lagrange/material_response.hpp"
 
 namespace crater {
@@ -25,6 +26,26 @@ void update_porous(const Material& mat, MaterialState& ms, long n) {
       ms.sxx[c] = ms.syy[c] = ms.sxy[c] = 0.0;
     }
   }
+}
+
+// A failed solid (no tension) that has expanded below a quarter of its zero-pressure density
+// (crack_opening.hpp) is loose debris: zero pressure, and a deviator the stress update zeroes
+// while its pressure is zero. Nothing one step does can bring it back into contact: a material's
+// share of a closing cell is at most half its volume (volume_share.hpp, limit_compression), so
+// its density at most doubles. Its bulk and shear moduli then act on no node this step and do
+// not limit it. Without this, failed graphite on the crater wall, expanded to 5-8 kg/m^3 from
+// 1754, set the time step of the study deck at eps_g = 50 % through 4 G / (3 rho) (1.5e-10 s
+// against 6.7e-10 s at eps_g = 10 %, 12.5 um, 2685 m/s, 11 us).
+constexpr double kLooseDebrisDensityRatio = 0.25;
+
+bool loose_debris(const Material& mat, const MaterialState& ms, std::size_t c) {
+  if (!ms.has_strength() || !is_failed(ms.damage[c]) || ms.p[c] > 0.0) return false;
+  const double rho = ms.rho[c];
+  // Non-porous solids: the root is searched only where even the reference density is far off
+  // (the zero-pressure density of a hot solid lies below its reference density).
+  if (!mat.porosity && !(rho < kLooseDebrisDensityRatio * eos::reference_density(mat.eos)))
+    return false;
+  return rho < kLooseDebrisDensityRatio * zero_pressure_density(mat, ms, c, rho);
 }
 
 }  // namespace
@@ -94,7 +115,7 @@ void update_mixture(const std::vector<Material>& materials, const Mesh& mesh, St
     }
     for (std::size_t m = 1; m < nmat; ++m) {
       const MaterialState& ms = s.mat[m];
-      if (ms.vf[c] <= 0.0) continue;
+      if (ms.vf[c] <= 0.0 || loose_debris(materials[m], ms, static_cast<std::size_t>(c))) continue;
       // Solids: the longitudinal sound speed, c^2 + 4 G / (3 rho) (DESIGN §3 time step), with rho
       // no lower than the cell's: a solid lighter than the cell pushes nodes that carry the
       // cell's mass, so its shear stiffness per unit of that mass is at most G / rho_cell. (With
