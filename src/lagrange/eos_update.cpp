@@ -30,12 +30,14 @@ void update_porous(const Material& mat, MaterialState& ms, long n) {
 
 // A failed solid (no tension) that has expanded below a quarter of its zero-pressure density
 // (crack_opening.hpp) is loose debris: zero pressure, and a deviator the stress update zeroes
-// while its pressure is zero. Nothing one step does can bring it back into contact: a material's
-// share of a closing cell is at most half its volume (volume_share.hpp, limit_compression), so
-// its density at most doubles. Its bulk and shear moduli then act on no node this step and do
-// not limit it. Without this, failed graphite on the crater wall, expanded to 5-8 kg/m^3 from
-// 1754, set the time step of the study deck at eps_g = 50 % through 4 G / (3 rho) (1.5e-10 s
-// against 6.7e-10 s at eps_g = 10 %, 12.5 um, 2685 m/s, 11 us).
+// while its pressure is zero. Nothing one step does can bring it back into contact: in a mixed
+// cell a material's share of a closing is at most half its volume (volume_share.hpp,
+// limit_compression), and every cell's volume changes by at most 0.2 per step (the divergence
+// bound of timestep.cpp, which holds whatever the sound speed), so its density at most doubles.
+// Its bulk and shear moduli then act on no node this step and do not limit it. Without this, failed
+// graphite on the crater wall, expanded to 5-8 kg/m^3 from 1754, set the time step of the study
+// deck at eps_g = 50 % through 4 G / (3 rho) (1.5e-10 s against 6.7e-10 s at eps_g = 10 %, 12.5 um,
+// 2685 m/s, 11 us).
 constexpr double kLooseDebrisDensityRatio = 0.25;
 
 bool loose_debris(const Material& mat, const MaterialState& ms, std::size_t c) {
