@@ -160,6 +160,7 @@ radius = 0.1
                {"objects.ball.center=[0.0, 0.5]", "boundaries.x_lo=outflow"});
   expect_error(kBase, {"boundaries.x_hi = \"axis\"", "only boundaries.x_lo"},
                {"boundaries.x_hi=axis"});
+  expect_error(kBase, {"boundaries.y_lo", "absorbent", "absorbing"}, {"boundaries.y_lo=absorbent"});
   expect_error(kBase, {"mesh.x", "radius must start at >= 0"},
                {"problem.geometry=axisymmetric", "mesh.x.lo=-1.0"});
   expect_error(kBase + "pressure = 1.0\nsie = 2.0\n", {"objects.all", "at most one of pressure"});

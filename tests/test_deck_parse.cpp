@@ -261,6 +261,8 @@ TEST(DeckParse, SetOverridesEveryKind) {
   EXPECT_EQ(p.mesh.nx, 40);
   EXPECT_DOUBLE_EQ(p.mesh.x_node(40), 2.0);
   EXPECT_EQ(p.boundaries[crater::x_hi].kind, crater::BoundaryKind::outflow);
+  const Problem a = parse_deck(kBase, {"boundaries.y_lo=absorbing"});
+  EXPECT_EQ(a.boundaries[crater::y_lo].kind, crater::BoundaryKind::absorbing);
   // Interior node: both components of the object's velocity.
   const auto n = p.mesh.node(10, 2);
   EXPECT_DOUBLE_EQ(p.initial.u[n], 3.0);

@@ -2,12 +2,42 @@
 
 #include <cstdint>
 
+#include "lagrange/absorbing_boundary.hpp"
+
 namespace crater {
 
 namespace {
 
 bool open_side(const Problem& pb, Side side) {
   return pb.boundaries[side].kind != BoundaryKind::reflective;
+}
+
+// What the dashpots of the absorbing sides took from the nodes over the step: the node's
+// kinetic energy changes by dt f . (u^n + u^{n+1}) / 2 exactly, and the dashpot's part of f is
+// -(cx, cy) times that same time-centred velocity (lagrange/absorbing_boundary.hpp). Each
+// perimeter node once.
+double dashpot_work(const Problem& pb, const Workspace& ws, double dt, const State& s) {
+  const Mesh& m = pb.mesh;
+  const AbsorbingSides a = absorbing_sides(m, pb.boundaries);
+  if (!a.any) return 0.0;
+  const bool area_weighted = m.axisymmetric() && pb.numerics.rz_area_weighted;
+  double work = 0.0;
+  auto add = [&](int i, int j) {
+    if (!a.node_on(i, j)) return;
+    const std::size_t n = m.node(i, j);
+    const NodeDashpot d = node_dashpot(m, a, ws, i, j, area_weighted, false);
+    const double u = 0.5 * (s.u[n] + ws.u1[n]), v = 0.5 * (s.v[n] + ws.v1[n]);
+    work += dt * (d.cx * u * u + d.cy * v * v);
+  };
+  for (int i = 0; i <= m.nx; ++i) {
+    add(i, 0);
+    add(i, m.ny);
+  }
+  for (int j = 1; j < m.ny; ++j) {
+    add(0, j);
+    add(m.nx, j);
+  }
+  return work;
 }
 
 }  // namespace
@@ -26,6 +56,17 @@ void add_boundary_work(const Problem& pb, const Workspace& ws, double dt, State&
       if (!open_side(pb, is_x ? (high ? x_hi : x_lo) : (high ? y_hi : y_lo))) continue;
       const int b = high ? at_hi : 0, bc = high ? at_hi - 1 : 0;
       const double out = high ? 1.0 : -1.0;
+      const Side side = is_x ? (high ? x_hi : x_lo) : (high ? y_hi : y_lo);
+      if (pb.boundaries[side].kind == BoundaryKind::absorbing) {
+        // The far field's pressure on the face (exact where it is uniform along the side); the
+        // dashpot's work is added below, node by node.
+        const int g = high ? at_hi : -1;
+        for (int a = 0; a < n_across; ++a) {
+          const std::size_t f = is_x ? m.node(b, a) : m.node(a, b);
+          work += ws.far_pressure[is_x ? m.cell(g, a) : m.cell(a, g)] * out * flux[f];
+        }
+        continue;
+      }
       for (int a = 0; a < n_across; ++a) {
         const std::size_t c = is_x ? m.cell(bc, a) : m.cell(a, bc);
         const std::size_t f = is_x ? m.node(b, a) : m.node(a, b);
@@ -42,7 +83,7 @@ void add_boundary_work(const Problem& pb, const Workspace& ws, double dt, State&
       }
     }
   }
-  s.energy_out += work;
+  s.energy_out += work + dashpot_work(pb, ws, dt, s);
 }
 
 void add_boundary_remap_flow(Direction dir, const Problem& pb, const Workspace& ws, State& s) {

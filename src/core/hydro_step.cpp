@@ -15,6 +15,7 @@
 //        for the next step
 #include "core/boundary_flow.hpp"
 #include "core/simulation.hpp"
+#include "lagrange/absorbing_boundary.hpp"
 #include "lagrange/crack_opening.hpp"
 #include "lagrange/eos_update.hpp"
 #include "lagrange/heat_conduction.hpp"
@@ -37,7 +38,7 @@ void Simulation::hydro_step(double dt) {
 
   // Lagrange phase. (Viscosity was computed with the time step, from u^n.)
   const bool area_weighted = m.axisymmetric() && problem_.numerics.rz_area_weighted;
-  compute_node_mass(m, s, area_weighted, ws_);
+  compute_node_mass(m, bc, s, area_weighted, ws_);
   compute_face_fluxes(m, 0.5 * dt, s.u, s.v, s.u, s.v, ws_);
   lagrange_predict(mats, m, s, 0.5 * dt, ws_);
   fill_cell_ghosts(m, bc, ws_.p_force);
@@ -47,6 +48,7 @@ void Simulation::hydro_step(double dt) {
     compute_strain_shares(problem_, s, ws_);
     cell_deviators(problem_, s, ws_, dt);
   }
+  boundary_impedances(problem_, s, ws_);
   accelerate(m, bc, s, dt, area_weighted, ws_);
   compute_face_fluxes(m, dt, s.u, s.v, ws_.u1, ws_.v1, ws_);
   compute_work_fluxes(m, dt, s.u, s.v, ws_.u1, ws_.v1, area_weighted, ws_);

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "lagrange/absorbing_boundary.hpp"
 #include "lagrange/eos_update.hpp"
 #include "lagrange/interface_band.hpp"
 #include "lagrange/timestep.hpp"
@@ -57,6 +58,10 @@ Simulation::Simulation(const Problem& problem) : problem_(problem), state_(probl
     }
   }
   prepare_state();
+  // The far field beyond absorbing sides holds the initial pressure (a restart builds the
+  // Simulation from the deck first, so it is the same).
+  if (absorbing_sides(problem_.mesh, problem_.boundaries).any)
+    ws_.allocate_absorbing(problem_.mesh, state_.pressure);
 }
 
 void Simulation::restore(const State& state, double last_dt, double cell_updates) {

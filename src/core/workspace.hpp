@@ -101,6 +101,16 @@ struct Workspace {
       for (auto* a : {&dev_xx, &dev_yy, &dev_xy, &shear_nx, &shear_ny}) a->assign(nc, 0.0);
   }
 
+  // Absorbing sides (lagrange/absorbing_boundary.hpp; empty without one), cell-sized: the
+  // dashpot impedances of the interior cells along them and the far field's pressure, the
+  // initial pressure of every cell (ghosts included).
+  std::vector<double> impedance_p, impedance_s, far_pressure;
+  void allocate_absorbing(const Mesh& mesh, const std::vector<double>& initial_pressure) {
+    impedance_p.assign(mesh.cell_count(), 0.0);
+    impedance_s.assign(mesh.cell_count(), 0.0);
+    far_pressure = initial_pressure;
+  }
+
   // numerics.projectile_slip: `side`, per material, 1 on the projectile's side
   // (state/slip_velocity.hpp projectile_side).
   void allocate_slip(const Mesh& mesh, std::vector<char> side) {

@@ -4,6 +4,7 @@
 #include <array>
 #include <cmath>
 
+#include "lagrange/absorbing_boundary.hpp"
 #include "lagrange/cell_kinematics.hpp"
 #include "lagrange/deviatoric.hpp"
 #include "lagrange/deviatoric_rate.hpp"
@@ -65,23 +66,30 @@ inline void share_work(const CellShare& cs, const State& s, std::size_t c, std::
 
 }  // namespace
 
-void compute_node_mass(const Mesh& m, const State& s, bool area_weighted, Workspace& ws) {
+void compute_node_mass(const Mesh& m, const Boundaries& bc, const State& s, bool area_weighted,
+                       Workspace& ws) {
+  const AbsorbingSides absorbing = absorbing_sides(m, bc);
 #pragma omp parallel for schedule(static)
   for (int j = 0; j <= m.ny; ++j) {
     for (int i = 0; i <= m.nx; ++i) {
+      // Ghosts beyond an absorbing side hold no mass: the node's kinetic energy is then the one
+      // the totals count, so the dashpot's work is all that crosses the side.
+      auto rho = [&](int ci, int cj) {
+        return absorbing.beyond(ci, cj) ? 0.0 : s.density[m.cell(ci, cj)];
+      };
+      const double ra = rho(i - 1, j - 1), rb = rho(i, j - 1), rc = rho(i - 1, j), rd = rho(i, j);
       const std::size_t a = m.cell(i - 1, j - 1), b = m.cell(i, j - 1), c = m.cell(i - 1, j),
                         d = m.cell(i, j);
       const std::size_t n = m.node(i, j);
-      ws.node_mass[n] = 0.25 * (s.density[a] * m.volume[a] + s.density[b] * m.volume[b] +
-                                s.density[c] * m.volume[c] + s.density[d] * m.volume[d]);
+      ws.node_mass[n] =
+          0.25 * (ra * m.volume[a] + rb * m.volume[b] + rc * m.volume[c] + rd * m.volume[d]);
       if (!area_weighted) {
         ws.node_weight[n] = 1.0;
         continue;
       }
       auto area = [&](int ci, int cj) { return m.width_x(ci) * m.width_y(cj); };
-      ws.node_area_mass[n] =
-          0.25 * (s.density[a] * area(i - 1, j - 1) + s.density[b] * area(i, j - 1) +
-                  s.density[c] * area(i - 1, j) + s.density[d] * area(i, j));
+      ws.node_area_mass[n] = 0.25 * (ra * area(i - 1, j - 1) + rb * area(i, j - 1) +
+                                     rc * area(i - 1, j) + rd * area(i, j));
       ws.node_weight[n] = ws.node_area_mass[n] > 0.0 ? ws.node_mass[n] / ws.node_area_mass[n] : 0.0;
     }
   }
@@ -158,6 +166,7 @@ void accelerate(const Mesh& m, const Boundaries& bc, const State& s, double dt, 
   auto ax = [&](int i, int j) { return area_weighted ? m.width_y(j) : m.area_x[m.node(i, j)]; };
   auto ay = [&](int i, int j) { return area_weighted ? m.width_x(i) : m.area_y[m.node(i, j)]; };
   const std::vector<double>& node_mass = area_weighted ? ws.node_area_mass : ws.node_mass;
+  const AbsorbingSides absorbing = absorbing_sides(m, bc);
 #pragma omp parallel for schedule(static)
   for (int j = 0; j <= m.ny; ++j) {
     for (int i = 0; i <= m.nx; ++i) {
@@ -168,24 +177,44 @@ void accelerate(const Mesh& m, const Boundaries& bc, const State& s, double dt, 
         ws.v1[n] = s.v[n];
         continue;
       }
-      const std::size_t sw = m.cell(i - 1, j - 1), se = m.cell(i, j - 1), nw = m.cell(i - 1, j),
-                        ne = m.cell(i, j);
-      double fx = 0.5 * (ax(i, j - 1) * ((pf[sw] + qx[sw]) - (pf[se] + qx[se])) +
-                         ax(i, j) * ((pf[nw] + qx[nw]) - (pf[ne] + qx[ne])));
-      double fy = 0.5 * (ay(i - 1, j) * ((pf[sw] + qy[sw]) - (pf[nw] + qy[nw])) +
-                         ay(i, j) * ((pf[se] + qy[se]) - (pf[ne] + qy[ne])));
+      // Cells sw, se, nw, ne; the node is corner (a, b) of cell (i - 1 + a', ...): (1,1) of
+      // sw, (0,1) of se, ...
+      const int ci[4] = {i - 1, i, i - 1, i}, cj[4] = {j - 1, j - 1, j, j};
+      const std::size_t cell[4] = {m.cell(i - 1, j - 1), m.cell(i, j - 1), m.cell(i - 1, j),
+                                   m.cell(i, j)};
+      double px[4], py[4];  // p + q driving the x and y forces
+      bool stressed[4] = {true, true, true, true};
+      for (int k = 0; k < 4; ++k) {
+        px[k] = pf[cell[k]] + qx[cell[k]];
+        py[k] = pf[cell[k]] + qy[cell[k]];
+      }
+      const bool absorbing_node = absorbing.any && absorbing.node_on(i, j);
+      if (absorbing_node)  // ghosts beyond the side: the far field's pressure, no deviator
+        for (int k = 0; k < 4; ++k)
+          if (absorbing.beyond(ci[k], cj[k])) {
+            px[k] = py[k] = ws.far_pressure[cell[k]];
+            stressed[k] = false;
+          }
+      double fx = 0.5 * (ax(i, j - 1) * (px[0] - px[1]) + ax(i, j) * (px[2] - px[3]));
+      double fy = 0.5 * (ay(i - 1, j) * (py[0] - py[2]) + ay(i, j) * (py[1] - py[3]));
       if (ws.has_strength) {
-        // The node is corner (a, b) of cell (i - 1 + a', ...): (1,1) of sw, (0,1) of se, ...
-        const int ci[4] = {i - 1, i, i - 1, i}, cj[4] = {j - 1, j - 1, j, j};
         const int ca[4] = {1, 0, 1, 0}, cb[4] = {1, 1, 0, 0};
         for (int q = 0; q < 4; ++q) {
-          const std::size_t c = m.cell(ci[q], cj[q]);
+          if (!stressed[q]) continue;
+          const std::size_t c = cell[q];
           const Deviator dev{ws.dev_xx[c], ws.dev_yy[c], ws.dev_xy[c]};
           double dfx, dfy;
           deviatoric_corner_force(dev, corner_geometry(m, ci[q], cj[q]), ca[q], cb[q], dfx, dfy);
           fx += dfx;
           fy += dfy;
         }
+      }
+      if (absorbing_node) {  // the dashpot, time-centred: m (u1 - u) = dt (f - c (u + u1) / 2)
+        const NodeDashpot d = node_dashpot(m, absorbing, ws, i, j, area_weighted, true);
+        const double hx = 0.5 * dt * d.cx, hy = 0.5 * dt * d.cy;
+        ws.u1[n] = ((mass - hx) * s.u[n] + dt * fx) / (mass + hx);
+        ws.v1[n] = ((mass - hy) * s.v[n] + dt * fy) / (mass + hy);
+        continue;
       }
       ws.u1[n] = s.u[n] + dt * fx / mass;
       ws.v1[n] = s.v[n] + dt * fy / mass;

@@ -22,8 +22,10 @@
 
 namespace crater {
 
-// Nodal masses: a quarter of each adjacent cell's mass (ghosts included).
-void compute_node_mass(const Mesh& mesh, const State& s, bool area_weighted, Workspace& ws);
+// Nodal masses: a quarter of each adjacent cell's mass (ghosts included, except those beyond an
+// absorbing side).
+void compute_node_mass(const Mesh& mesh, const Boundaries& bc, const State& s, bool area_weighted,
+                       Workspace& ws);
 // Volume swept by every face over dt with the mean of velocity sets a and b (extended range).
 void compute_face_fluxes(const Mesh& mesh, double dt, const std::vector<double>& ua,
                          const std::vector<double>& va, const std::vector<double>& ub,

@@ -235,8 +235,8 @@ void read_output(TableReader r, OutputControls& o) {
 }
 
 void read_boundaries(TableReader r, Problem& p) {
-  static const std::vector<std::string> kinds = {"reflective", "wall", "outflow", "axis",
-                                                 "fixed_velocity"};
+  static const std::vector<std::string> kinds = {"reflective", "wall", "outflow",
+                                                 "absorbing",  "axis", "fixed_velocity"};
   static const char* sides[4] = {"x_lo", "x_hi", "y_lo", "y_hi"};
   const bool rz = p.mesh.geometry == Geometry::axisymmetric;
   for (int s = 0; s < 4; ++s) {
@@ -259,7 +259,7 @@ void read_boundaries(TableReader r, Problem& p) {
       TableReader tr(t, out, r.key_path(side), r.diagnostics());
       if (!tr.has("kind"))
         tr.fail("kind", fmt::format("{}.kind: required key is missing (one of reflective, wall, "
-                                    "outflow, axis, fixed_velocity)",
+                                    "outflow, absorbing, axis, fixed_velocity)",
                                     tr.path()));
       kind = tr.string("kind", "reflective", kinds);
       if (kind == "fixed_velocity") {
@@ -268,11 +268,13 @@ void read_boundaries(TableReader r, Problem& p) {
       }
       tr.finish();
     } else {
-      r.fail(side, fmt::format("{} = {}: expected a string (reflective, wall, outflow, axis, "
-                               "fixed_velocity) or a table {{ kind = ..., u, v }}, got {}",
-                               r.key_path(side), render(*n), type_name(*n)));
+      r.fail(side, fmt::format(
+                       "{} = {}: expected a string (reflective, wall, outflow, "
+                       "absorbing, axis, fixed_velocity) or a table {{ kind = ..., u, v }}, got {}",
+                       r.key_path(side), render(*n), type_name(*n)));
     }
     if (kind == "outflow") b.kind = BoundaryKind::outflow;
+    if (kind == "absorbing") b.kind = BoundaryKind::absorbing;
     if (kind == "fixed_velocity") b.kind = BoundaryKind::fixed_velocity;
     if (kind == "axis" && !(rz && s == x_lo))
       r.fail(side, fmt::format("{} = \"axis\": only boundaries.x_lo of an axisymmetric problem "

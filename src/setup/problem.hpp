@@ -43,7 +43,7 @@ struct Material {
   }
 };
 
-enum class BoundaryKind { reflective, outflow, fixed_velocity };
+enum class BoundaryKind { reflective, outflow, fixed_velocity, absorbing };
 // Sides in the order x_lo (RZ: the axis), x_hi, y_lo, y_hi.
 enum Side { x_lo = 0, x_hi = 1, y_lo = 2, y_hi = 3 };
 struct Boundary {

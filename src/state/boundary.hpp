@@ -1,7 +1,9 @@
 #pragma once
 // Ghost-layer fills that impose the boundary conditions (DESIGN §3): symmetry axis and
 // free-slip wall (mirror images, normal velocity reversed), outflow/transmissive (zero-gradient
-// copies) and fixed velocity (boundary nodes prescribed, cells zero-gradient).
+// copies), absorbing (zero-gradient ghosts; the boundary nodes move under their own forces and a
+// dashpot, lagrange/absorbing_boundary.hpp) and fixed velocity (boundary nodes prescribed, cells
+// zero-gradient).
 #include <array>
 #include <vector>
 

@@ -7,11 +7,13 @@ namespace crater {
 
 void apply_slip_boundaries(const Mesh& m, const Boundaries& bc, std::vector<double>& du,
                            std::vector<double>& dv) {
-  // Walls and the axis as for velocities (no normal component, mirrored ghosts), outflow as
-  // well (zero gradient); a fixed-velocity side holds no relative motion.
+  // Walls and the axis as for velocities (no normal component, mirrored ghosts), outflow and
+  // absorbing sides zero gradient; a fixed-velocity side holds no relative motion.
   Boundaries slip = bc;
   for (Boundary& b : slip)
-    if (b.kind == BoundaryKind::fixed_velocity) {
+    if (b.kind == BoundaryKind::absorbing)
+      b.kind = BoundaryKind::outflow;
+    else if (b.kind == BoundaryKind::fixed_velocity) {
       b.kind = BoundaryKind::fixed_velocity;
       b.u = 0.0;
       b.v = 0.0;
