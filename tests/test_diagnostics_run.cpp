@@ -111,6 +111,9 @@ width = [float(r['projectile_width']) for r in rows]
 assert width[-1] == d['projectile_residual_width_m'] and width[0] <= width[-1], (width[0], width[-1])
 assert max(width) <= d['projectile_max_width_m'] <= 2e-3, (max(width), d['projectile_max_width_m'])
 assert 0 < d['projectile_max_width_time_s'] <= t
+# Still going down at the end: the deepest tip over the run is the last one.
+assert d['ppd_max_m'] == d['ppd_m'] and d['ppd_max_time_s'] == t, (d['ppd_max_m'], d['ppd_max_time_s'])
+assert abs(d['ppd_max_over_dp'] - d['ppd_max_m'] / dp) <= 1e-12 * d['ppd_max_over_dp']
 disp = [float(r['projectile_dispersed_mass_fraction']) for r in rows]
 assert all(0 <= x < 0.5 for x in disp) and disp[-1] == d['projectile_dispersed_mass_fraction']
 # The cell that set each step's time step: none before the first step, then inside the mesh.
@@ -124,6 +127,29 @@ assert len(pts) > 10 and all(float(p['r']) >= 0 for p in pts)
                                                                     t_end, v0, dp, h);
   EXPECT_EQ(check(dir, asserts), 0);
   fs::remove_all(dir.parent_path());
+}
+
+// A 200 m/s sphere bounces off the plate: it is deepest at 1.11 us (0.130 mm, 0.26 d_p) and back
+// up to 0.111 mm by 2 us (measured). ppd_max_m keeps the deepest tip of every step, so it is at
+// least the deepest of the history rows, which are a subset of the steps, and more than the
+// final PPD by much more than round-off (bound: a tenth of a 25 um cell; measured 18 um).
+TEST(DiagnosticsRun, ReboundingSphereKeepsItsDeepestTip) {
+  const fs::path dir = iotest::fresh_dir("diag_rebound");
+  const Problem p = testing::load_verification_deck(
+      "sphere_into_plate.toml", {"objects.projectile.velocity=[0.0, -200.0]", "time.end=2e-6"});
+  auto opts = quiet(dir);
+  ASSERT_TRUE(diagnostics::attach_impact_diagnostics(p, opts));
+  EXPECT_EQ(run_problem(p, opts).status, "completed");
+  if (!have_python()) GTEST_SKIP() << "python3 not available for the JSON checks";
+  EXPECT_EQ(check(dir, R"(
+rows = list(csv.DictReader(open(out + '/history.csv')))
+deepest_row = max(-float(r['projectile_tip_z']) for r in rows)
+assert deepest_row <= d['ppd_max_m'], (deepest_row, d['ppd_max_m'])
+assert d['ppd_max_m'] - d['ppd_m'] > 2.5e-6, (d['ppd_max_m'], d['ppd_m'])
+assert 0 < d['ppd_max_time_s'] < 2e-6 and abs(d['ppd_max_over_dp'] * 0.5e-3 - d['ppd_max_m']) < 1e-15
+)"),
+            0);
+  fs::remove_all(dir);
 }
 
 TEST(DiagnosticsRun, FailedRunGetsTheDiagnosticsOfItsLastState) {

@@ -10,14 +10,15 @@ namespace crater::diagnostics {
 
 namespace {
 
-// The widest projectile body seen, and when; NaN until a state with projectile is seen (a state
-// without any, NaN width, never replaces it).
-struct Widest {
-  double width = NAN;
+// The largest value seen over the run (the widest projectile body, the deepest tip), and when;
+// NaN until a state with projectile is seen (a state without any, a NaN value, never replaces
+// it).
+struct RunMax {
+  double value = NAN;
   double time = NAN;
-  void see(double w, double t) {
-    if (!std::isnan(w) && !(width >= w)) {
-      width = w;
+  void see(double v, double t) {
+    if (!std::isnan(v) && !(value >= v)) {
+      value = v;
       time = t;
     }
   }
@@ -35,10 +36,13 @@ struct PeakTracker {
   double damaged_peak = 0.0;
   // The widest the projectile's body was, and when: a flattening projectile can narrow again as
   // its rim is torn off or folds back, so the final width alone does not say how flat it got.
-  Widest widest;
+  RunMax widest;
+  // The deepest the tip went: a projectile that rebounds up its open channel after stopping
+  // ends shallower than it got, by an amount that grows with the simulated time.
+  RunMax deepest;
   // This step's values, for the history row written right after on_step (no second pass).
   long step = -1;
-  double tension = 0.0, damaged_fraction = NAN, width = NAN;
+  double tension = 0.0, damaged_fraction = NAN, width = NAN, tip_z = NAN;
 };
 
 }  // namespace
@@ -65,6 +69,8 @@ bool attach_impact_diagnostics(const Problem& problem, RunOptions& opts) {
     peak->damaged_peak = std::fmax(peak->damaged_peak, dmg.damaged_mass_fraction);
     peak->width = 2.0 * projectile_radius(sim.mesh(), sim.state(), sim.problem().diagnostics);
     peak->widest.see(peak->width, sim.time());
+    peak->tip_z = projectile_tip_z(sim.mesh(), sim.state(), sim.problem().diagnostics);
+    peak->deepest.see(penetration_depth(peak->tip_z, sim.problem().diagnostics), sim.time());
   };
   const std::size_t earlier_columns = opts.history_columns.size();
   HistoryHook earlier_values = std::move(opts.history_values);
@@ -76,11 +82,11 @@ bool attach_impact_diagnostics(const Problem& problem, RunOptions& opts) {
                                                                 std::span<double> v) {
     if (earlier_values) earlier_values(sim, v.first(earlier_columns));
     const ImpactDiagnosticsControls& d = sim.problem().diagnostics;
-    v[earlier_columns] = projectile_tip_z(sim.mesh(), sim.state(), d);
-    v[earlier_columns + 1] = projectile_velocity_z(sim.mesh(), sim.state(), d);
     // on_step has just evaluated this step's state; rows written without a step before them
     // (the first row, a restart's) evaluate it here.
     const bool fresh = peak->step == sim.steps();
+    v[earlier_columns] = fresh ? peak->tip_z : projectile_tip_z(sim.mesh(), sim.state(), d);
+    v[earlier_columns + 1] = projectile_velocity_z(sim.mesh(), sim.state(), d);
     v[earlier_columns + 2] =
         fresh ? peak->tension : projectile_max_tension(sim.mesh(), sim.state(), d);
     v[earlier_columns + 3] =
@@ -103,10 +109,15 @@ bool attach_impact_diagnostics(const Problem& problem, RunOptions& opts) {
     out.insert_or_assign("projectile_damaged_mass_fraction_peak",
                          std::fmax(peak->damaged_peak, r.projectile.damaged_mass_fraction));
     // The final state (a run of zero steps, a restart's first) counts too.
-    Widest widest = peak->widest;
+    RunMax widest = peak->widest;
     widest.see(r.extent.width(), sim.time());
-    out.insert_or_assign("projectile_max_width_m", widest.width);
+    out.insert_or_assign("projectile_max_width_m", widest.value);
     out.insert_or_assign("projectile_max_width_time_s", widest.time);
+    RunMax deepest = peak->deepest;
+    deepest.see(r.ppd, sim.time());
+    out.insert_or_assign("ppd_max_m", deepest.value);
+    out.insert_or_assign("ppd_max_over_dp", deepest.value / d.projectile_diameter);
+    out.insert_or_assign("ppd_max_time_s", deepest.time);
     out.insert_or_assign(
         "projectile_max_tension_pa",
         std::fmax(peak->max_tension, projectile_max_tension(sim.mesh(), sim.state(), d)));
