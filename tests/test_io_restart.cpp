@@ -75,8 +75,7 @@ void expect_same_state(const State& a, const State& b) {
   }
 }
 
-TEST(IoRestart, RestartedRunEndsBitwiseIdentical) {
-  const Problem p = parse_deck(kDeck);
+void expect_restart_is_bitwise(const Problem& p) {
   const auto whole = iotest::fresh_dir("restart_whole");
   const auto parts = iotest::fresh_dir("restart_parts");
   RunOptions o;
@@ -116,6 +115,17 @@ TEST(IoRestart, RestartedRunEndsBitwiseIdentical) {
   EXPECT_EQ(b.run.snapshots.size(), a.run.snapshots.size() + 1);
   std::filesystem::remove_all(whole);
   std::filesystem::remove_all(parts);
+}
+
+TEST(IoRestart, RestartedRunEndsBitwiseIdentical) {
+  expect_restart_is_bitwise(parse_deck(kDeck));
+}
+
+// Absorbing sides hold the far field at the initial pressure (the water's 1 bar at y_lo): the
+// restart rebuilds it from the deck, not from the checkpointed state, so it is the same.
+TEST(IoRestart, RestartWithAbsorbingSidesEndsBitwiseIdentical) {
+  expect_restart_is_bitwise(
+      parse_deck(kDeck, {"boundaries.x_hi=absorbing", "boundaries.y_lo=absorbing"}));
 }
 
 TEST(IoRestart, CheckpointForAnotherMeshIsRefused) {
