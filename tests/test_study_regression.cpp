@@ -72,8 +72,9 @@ std::vector<Row> sweep(const fs::path& dir, const std::string& params,
 
 struct SpeedSweep {
   std::vector<double> speeds, ppd, diam;
-  std::vector<double> damaged;    // failed mass fraction of the projectile at the end
-  std::vector<double> max_width;  // widest projectile body over the run / d_p
+  std::vector<double> damaged;     // failed mass fraction of the projectile at the end
+  std::vector<double> max_width;   // widest projectile body over the run / d_p
+  std::vector<double> energy_net;  // energy_error_net_rel
   std::vector<bool> failed;
 };
 
@@ -96,11 +97,13 @@ SpeedSweep speed_sweep(const fs::path& dir, const std::vector<double>& speeds,
     out.failed.push_back(r.v.at("projectile_failed") == "true");
     out.damaged.push_back(r.num("projectile_damaged_mass_fraction"));
     out.max_width.push_back(r.num("projectile_max_width_m") / r.num("projectile_diameter_m"));
+    out.energy_net.push_back(r.num("energy_error_net_rel"));
     std::printf(
         "[study] %5.0f m/s: PPD/d_p %.3f, crater D/d_p %.3f, widest body %.3f d_p, projectile %s "
-        "(damaged %.3f)\n",
+        "(damaged %.3f), net energy error %.2e\n",
         r.num("objects.projectile.speed"), out.ppd.back(), out.diam.back(), out.max_width.back(),
-        out.failed.back() ? "failed" : "intact", r.num("projectile_damaged_mass_fraction"));
+        out.failed.back() ? "failed" : "intact", r.num("projectile_damaged_mass_fraction"),
+        out.energy_net.back());
   }
   return out;
 }
@@ -128,6 +131,11 @@ TEST(StudyRegression, R1RiseCraterGrowthAndPlSensitivityAt50um) {
   EXPECT_LE(s.max_width[0], 1.1);
   EXPECT_GE(s.max_width[2], 1.25);
   EXPECT_GE(s.max_width[3], s.max_width[2] + 0.2);
+  // Energy, with what crossed the sides added back, over the 15 us (session 15: 1.5e-6, 6.5e-5,
+  // 1.2e-4, 2.0e-4 at 1100, 1800, 2685, 3500 m/s with the deck's absorbing far sides; 6.4e-3 at
+  // 2685 m/s with outflow sides, which let the far target drift back in).
+  for (std::size_t k = 0; k < speeds.size(); ++k)
+    EXPECT_LE(s.energy_net[k], 1e-3) << speeds[k] << " m/s";
   // Crater diameter non-decreasing with velocity (within one fine cell, 50 um = 0.1 d_p).
   for (std::size_t k = 1; k < speeds.size(); ++k)
     EXPECT_GE(s.diam[k], s.diam[k - 1] - 0.1) << speeds[k] << " m/s";
