@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "core/driver.hpp"
+#include "setup/boundary_advice.hpp"
 #include "support/verification_support.hpp"
 
 namespace crater {
@@ -98,6 +99,25 @@ TEST(AbsorbingBoundary, FarFieldHoldsTheInitialPressure) {
                    "objects.right.pressure=1.0", "objects.left.pressure=1.0", "time.end=0.2"});
   EXPECT_LT(r.max_speed, 1e-12);
   EXPECT_LT(std::abs(r.net_energy), 1e-12);
+}
+
+// `crater run` and `crater check` advise against outflow sides along a solid, and only there.
+TEST(AbsorbingBoundary, OutflowAlongASolidIsAdvisedAgainst) {
+  const auto outflow = boundary_advice(
+      testing::load_verification_deck("ep_piston.toml", {"boundaries.x_lo=outflow"}));
+  ASSERT_EQ(outflow.size(), 1u);
+  EXPECT_NE(outflow[0].find("boundaries.x_lo = \"outflow\" touches the solid 'al2024'"),
+            std::string::npos)
+      << outflow[0];
+  EXPECT_NE(outflow[0].find("\"absorbing\""), std::string::npos);
+  EXPECT_TRUE(boundary_advice(
+                  testing::load_verification_deck("ep_piston.toml", {"boundaries.x_lo=absorbing"}))
+                  .empty());
+  // A gas streaming out is what outflow sides are for.
+  EXPECT_TRUE(
+      boundary_advice(testing::load_verification_deck(
+                          "sod.toml", {"boundaries.x_lo=outflow", "boundaries.x_hi=outflow"}))
+          .empty());
 }
 
 }  // namespace

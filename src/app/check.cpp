@@ -3,6 +3,7 @@
 #include <memory>
 
 #include "app/commands.hpp"
+#include "setup/boundary_advice.hpp"
 #include "setup/deck.hpp"
 
 namespace crater::app {
@@ -24,6 +25,7 @@ void add_check_command(CLI::App& app, CommandContext& ctx) {
   cmd->callback([args, &ctx] {
     try {
       const Problem p = load_deck(args->deck, args->sets);
+      for (const std::string& note : boundary_advice(p)) std::cerr << note << '\n';
       std::cout << describe(p) << "\nok\n";
       ctx.exit_code = kExitOk;
     } catch (const DeckError& e) {

@@ -14,6 +14,7 @@
 #include "app/commands.hpp"
 #include "core/driver.hpp"
 #include "diagnostics/impact_hooks.hpp"
+#include "setup/boundary_advice.hpp"
 #include "setup/deck.hpp"
 
 namespace crater::app {
@@ -101,6 +102,7 @@ void add_run_command(CLI::App& app, CommandContext& ctx) {
     const int threads = apply_threads(args->threads);
     std::cerr << fmt::format("crater run: '{}', {} x {} cells, {} thread{}, output in {}\n", p.name,
                              p.mesh.nx, p.mesh.ny, threads, threads == 1 ? "" : "s", args->outdir);
+    for (const std::string& note : boundary_advice(p)) std::cerr << note << '\n';
     try {
       ctx.exit_code = run(p, *args);
     } catch (const std::exception& e) {
