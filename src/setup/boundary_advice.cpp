@@ -5,7 +5,6 @@
 namespace crater {
 
 std::vector<std::string> boundary_advice(const Problem& p) {
-  static const char* names[4] = {"x_lo", "x_hi", "y_lo", "y_hi"};
   const Mesh& m = p.mesh;
   std::vector<std::string> out;
   for (int side = 0; side < 4; ++side) {
@@ -23,7 +22,7 @@ std::vector<std::string> boundary_advice(const Problem& p) {
           "note: boundaries.{} = \"outflow\" touches the solid '{}': a solid's waves reflect off "
           "an outflow side and the material beyond it drifts; \"absorbing\" lets them leave "
           "(docs/numerics.md, \"Boundaries\")",
-          names[side], p.materials[k].name));
+          kSideNames[side], p.materials[k].name));
       break;
     }
   }

@@ -2,6 +2,7 @@
 #include "setup/deck_sections.hpp"
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include <algorithm>
 #include <cctype>
@@ -237,10 +238,10 @@ void read_output(TableReader r, OutputControls& o) {
 void read_boundaries(TableReader r, Problem& p) {
   static const std::vector<std::string> kinds = {"reflective", "wall", "outflow",
                                                  "absorbing",  "axis", "fixed_velocity"};
-  static const char* sides[4] = {"x_lo", "x_hi", "y_lo", "y_hi"};
+  const std::string allowed = fmt::format("{}", fmt::join(kinds, ", "));
   const bool rz = p.mesh.geometry == Geometry::axisymmetric;
   for (int s = 0; s < 4; ++s) {
-    const std::string side = sides[s];
+    const std::string side = kSideNames[s];
     const toml::node* n = r.node(side);
     Boundary b;
     std::string kind = "reflective";
@@ -258,9 +259,8 @@ void read_boundaries(TableReader r, Problem& p) {
       }
       TableReader tr(t, out, r.key_path(side), r.diagnostics());
       if (!tr.has("kind"))
-        tr.fail("kind", fmt::format("{}.kind: required key is missing (one of reflective, wall, "
-                                    "outflow, absorbing, axis, fixed_velocity)",
-                                    tr.path()));
+        tr.fail("kind",
+                fmt::format("{}.kind: required key is missing (one of {})", tr.path(), allowed));
       kind = tr.string("kind", "reflective", kinds);
       if (kind == "fixed_velocity") {
         b.u = tr.number("u", 0.0);
@@ -268,10 +268,9 @@ void read_boundaries(TableReader r, Problem& p) {
       }
       tr.finish();
     } else {
-      r.fail(side, fmt::format(
-                       "{} = {}: expected a string (reflective, wall, outflow, "
-                       "absorbing, axis, fixed_velocity) or a table {{ kind = ..., u, v }}, got {}",
-                       r.key_path(side), render(*n), type_name(*n)));
+      r.fail(side, fmt::format("{} = {}: expected a string ({}) or a table {{ kind = ..., u, v }}, "
+                               "got {}",
+                               r.key_path(side), render(*n), allowed, type_name(*n)));
     }
     if (kind == "outflow") b.kind = BoundaryKind::outflow;
     if (kind == "absorbing") b.kind = BoundaryKind::absorbing;

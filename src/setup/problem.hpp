@@ -46,6 +46,8 @@ struct Material {
 enum class BoundaryKind { reflective, outflow, fixed_velocity, absorbing };
 // Sides in the order x_lo (RZ: the axis), x_hi, y_lo, y_hi.
 enum Side { x_lo = 0, x_hi = 1, y_lo = 2, y_hi = 3 };
+// Their deck keys (boundaries.x_lo, ...), in that order.
+inline constexpr const char* kSideNames[4] = {"x_lo", "x_hi", "y_lo", "y_hi"};
 struct Boundary {
   BoundaryKind kind = BoundaryKind::reflective;
   double u = 0.0, v = 0.0;  // prescribed node velocity for fixed_velocity
