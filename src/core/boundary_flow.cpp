@@ -53,10 +53,10 @@ void add_boundary_work(const Problem& pb, const Workspace& ws, double dt, State&
     const std::vector<double>& flux = is_x ? ws.vol_flux_x : ws.vol_flux_y;
     const int n_across = is_x ? m.ny : m.nx, at_hi = is_x ? m.nx : m.ny;
     for (const bool high : {false, true}) {
-      if (!open_side(pb, is_x ? (high ? x_hi : x_lo) : (high ? y_hi : y_lo))) continue;
+      const Side side = is_x ? (high ? x_hi : x_lo) : (high ? y_hi : y_lo);
+      if (!open_side(pb, side)) continue;
       const int b = high ? at_hi : 0, bc = high ? at_hi - 1 : 0;
       const double out = high ? 1.0 : -1.0;
-      const Side side = is_x ? (high ? x_hi : x_lo) : (high ? y_hi : y_lo);
       if (pb.boundaries[side].kind == BoundaryKind::absorbing) {
         // The far field's pressure on the face (exact where it is uniform along the side); the
         // dashpot's work is added below, node by node.

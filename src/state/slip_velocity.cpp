@@ -14,7 +14,6 @@ void apply_slip_boundaries(const Mesh& m, const Boundaries& bc, std::vector<doub
     if (b.kind == BoundaryKind::absorbing)
       b.kind = BoundaryKind::outflow;
     else if (b.kind == BoundaryKind::fixed_velocity) {
-      b.kind = BoundaryKind::fixed_velocity;
       b.u = 0.0;
       b.v = 0.0;
     }
