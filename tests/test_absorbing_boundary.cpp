@@ -22,17 +22,15 @@ struct Leftover {
 };
 
 Leftover run_pulse(const char* deck, const std::vector<std::string>& overrides) {
-  const Problem pb = testing::load_verification_deck(deck, overrides);
-  Simulation sim(pb);
-  const ConservedTotals a = sim.totals();
-  sim.run_to(pb.time.t_end, pb.time.max_steps);
-  const ConservedTotals b = sim.totals();
+  const testing::FinishedRun run = testing::run_verification_deck(deck, overrides);
+  const ConservedTotals &a = run.initial, &b = run.final;
   double vmax = 0.0;
-  const Mesh& m = sim.mesh();
+  const Mesh& m = run.sim->mesh();
+  const State& s = run.sim->state();
   for (int j = 0; j <= m.ny; ++j)
     for (int i = 0; i <= m.nx; ++i) {
       const std::size_t n = m.node(i, j);
-      vmax = std::max(vmax, std::hypot(sim.state().u[n], sim.state().v[n]));
+      vmax = std::max(vmax, std::hypot(s.u[n], s.v[n]));
     }
   const Leftover r{b.total_energy() / a.total_energy(), net_energy_error(b, a), vmax};
   std::printf("[absorbing] %s: energy left %.3e of E0, net balance %.2e, max speed %.3e m/s\n",

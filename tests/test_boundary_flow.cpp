@@ -18,11 +18,8 @@ struct Balance {
 };
 
 Balance run_balance(const char* deck, const std::vector<std::string>& overrides) {
-  const Problem pb = testing::load_verification_deck(deck, overrides);
-  Simulation sim(pb);
-  const ConservedTotals a = sim.totals();
-  sim.run_to(pb.time.t_end, pb.time.max_steps);
-  const ConservedTotals b = sim.totals();
+  const testing::FinishedRun run = testing::run_verification_deck(deck, overrides);
+  const ConservedTotals &a = run.initial, &b = run.final;
   const Balance r{relative_change(b.mass, a.mass),
                   net_mass_error(b, a),
                   relative_change(b.total_energy(), a.total_energy()),

@@ -21,11 +21,10 @@ namespace {
 // Returns the final energies of material 1.
 std::vector<double> check_conservation(const char* deck,
                                        const std::vector<std::string>& overrides = {}) {
-  const Problem pb = testing::load_verification_deck(deck, overrides);
-  Simulation sim(pb);
-  const ConservedTotals a = sim.totals();
-  sim.run_to(pb.time.t_end, pb.time.max_steps);
-  const ConservedTotals b = sim.totals();
+  const testing::FinishedRun run = testing::run_verification_deck(deck, overrides);
+  const Problem& pb = run.problem;
+  const Simulation& sim = *run.sim;
+  const ConservedTotals &a = run.initial, &b = run.final;
   const double dm = std::abs(b.mass / a.mass - 1.0);
   const double de = std::abs(b.total_energy() / a.total_energy() - 1.0);
   std::printf(

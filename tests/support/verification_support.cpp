@@ -35,6 +35,16 @@ std::unique_ptr<Simulation> run_to_end(const Problem& problem) {
   return sim;
 }
 
+FinishedRun run_verification_deck(const std::string& file,
+                                  const std::vector<std::string>& overrides) {
+  FinishedRun r{load_verification_deck(file, overrides), nullptr, {}, {}};
+  r.sim = std::make_unique<Simulation>(r.problem);
+  r.initial = r.sim->totals();
+  r.sim->run_to(r.problem.time.t_end, r.problem.time.max_steps);
+  r.final = r.sim->totals();
+  return r;
+}
+
 double l1_density_error(const Simulation& sim, const ExactRiemann& exact, double x0, double t) {
   const Mesh& m = sim.mesh();
   double l1 = 0.0;

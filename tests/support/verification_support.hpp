@@ -30,6 +30,16 @@ struct SteelGraphiteCell {
 // Runs a problem to its deck's end time and returns the simulation (not copyable, hence owned).
 std::unique_ptr<Simulation> run_to_end(const Problem& problem);
 
+// A verification deck run to its end time, with the totals it started from (the conservation
+// and boundary-flow balances).
+struct FinishedRun {
+  Problem problem;
+  std::unique_ptr<Simulation> sim;
+  ConservedTotals initial, final;
+};
+FinishedRun run_verification_deck(const std::string& file,
+                                  const std::vector<std::string>& overrides = {});
+
 // ---- 1D strips (row j = 0 of an nx x 1 planar mesh) ----
 
 // L1 density error sum |rho - rho_exact(x_i)| dx_i at time t, diaphragm at x0.
