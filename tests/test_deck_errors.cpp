@@ -99,6 +99,14 @@ TEST(DeckErrors, ProjectileSlipWithoutAProjectile) {
       {"numerics.projectile_slip = true", "projectile", "diagnostics.projectile_materials"});
 }
 
+// The free slip accelerates the relative velocity that projectile_slip carries.
+TEST(DeckErrors, FreeSlipNeedsProjectileSlip) {
+  expect_error(kBase + "[numerics]\nslip_acceleration = \"free\"\n",
+               {"numerics.slip_acceleration = \"free\"", "numerics.projectile_slip = true"});
+  expect_error(kBase + "[numerics]\nslip_acceleration = \"frictionless\"\n",
+               {"numerics.slip_acceleration", "frictionless", "shared", "free"});
+}
+
 TEST(DeckErrors, UnknownMaterialListsTheDefinedOnes) {
   std::string deck = kBase;
   deck.replace(deck.find("material = \"gas\""), 16, "material = \"steel\"");

@@ -71,6 +71,21 @@ TEST(VerificationConservation, SphereIntoPlateWithProjectileSlip) {
   EXPECT_GT(diff, 0.0);
 }
 
+// numerics.slip_acceleration = "free" (lagrange/free_slip.hpp): each side's work on the relative
+// motion comes out of its own internal energy, so the total (the relative KE included) stays
+// exact; it acts (the energies differ from shared slip).
+const std::vector<std::string> kFreeSlip = {"numerics.projectile_slip=true",
+                                            "numerics.slip_acceleration=\"free\""};
+
+TEST(VerificationConservation, SphereIntoPlateWithFreeSlip) {
+  const std::vector<double> shared = check_conservation("sphere_into_plate.toml", kSlip);
+  const std::vector<double> free = check_conservation("sphere_into_plate.toml", kFreeSlip);
+  double diff = 0.0;
+  for (std::size_t c = 0; c < free.size(); ++c)
+    diff = std::max(diff, std::abs(free[c] - shared[c]));
+  EXPECT_GT(diff, 0.0);
+}
+
 TEST(VerificationConservation, BlastSphereRZWithHeatConduction) {
   const std::vector<double> off = check_conservation("blast_sphere_rz.toml");
   const std::vector<double> on = check_conservation("blast_sphere_rz.toml", kHeatConduction);
@@ -144,6 +159,9 @@ TEST(VerificationDeterminism, OneVersusTwoThreadsRZ) {
 }
 TEST(VerificationDeterminism, OneVersusTwoThreadsRZWithProjectileSlip) {
   check_determinism("sphere_into_plate.toml", kSlip);
+}
+TEST(VerificationDeterminism, OneVersusTwoThreadsRZWithFreeSlip) {
+  check_determinism("sphere_into_plate.toml", kFreeSlip);
 }
 TEST(VerificationDeterminism, OneVersusTwoThreadsRZWithHeatConduction) {
   check_determinism("blast_sphere_rz.toml", kHeatConduction);

@@ -132,12 +132,15 @@ TEST(VerificationSlip, MassChangingSidesKeepsMomentumAndEnergy) {
 }
 
 // A run with slip stopped at an odd step and restarted from its checkpoint ends bitwise
-// identical to an uninterrupted one: the checkpoint carries the relative velocities.
-TEST(VerificationSlip, RestartedRunEndsBitwiseIdentical) {
+// identical to an uninterrupted one: the checkpoint carries the relative velocities (and the
+// free slip keeps nothing else from one step to the next).
+void check_restart(const std::string& acceleration) {
   const Problem p = testing::load_verification_deck(
       "sphere_into_plate.toml",
-      {"numerics.projectile_slip=true", "output.snapshots=false", "time.end=0.1e-6"});
-  const auto base = std::filesystem::temp_directory_path() / "crater_slip_restart";
+      {"numerics.projectile_slip=true", "numerics.slip_acceleration=\"" + acceleration + "\"",
+       "output.snapshots=false", "time.end=0.1e-6"});
+  const auto base =
+      std::filesystem::temp_directory_path() / ("crater_slip_restart_" + acceleration);
   std::filesystem::remove_all(base);
   RunOptions o;
   o.progress = o.print_result = false;
@@ -169,6 +172,13 @@ TEST(VerificationSlip, RestartedRunEndsBitwiseIdentical) {
     EXPECT_EQ(a.state.mat[k].sie, b.state.mat[k].sie) << "material " << k;
   }
   std::filesystem::remove_all(base);
+}
+
+TEST(VerificationSlip, RestartedRunEndsBitwiseIdentical) {
+  check_restart("shared");
+}
+TEST(VerificationSlip, RestartedRunWithFreeSlipEndsBitwiseIdentical) {
+  check_restart("free");
 }
 
 // Mean drag coefficient of the sphere between 0.5 and 1.5 us, C_D = 2 m (1/v1 - 1/v0) /

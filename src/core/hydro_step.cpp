@@ -18,6 +18,7 @@
 #include "lagrange/absorbing_boundary.hpp"
 #include "lagrange/crack_opening.hpp"
 #include "lagrange/eos_update.hpp"
+#include "lagrange/free_slip.hpp"
 #include "lagrange/heat_conduction.hpp"
 #include "lagrange/lagrange_step.hpp"
 #include "lagrange/pressure_relaxation.hpp"
@@ -39,6 +40,7 @@ void Simulation::hydro_step(double dt) {
   // Lagrange phase. (Viscosity was computed with the time step, from u^n.)
   const bool area_weighted = m.axisymmetric() && problem_.numerics.rz_area_weighted;
   compute_node_mass(m, bc, s, area_weighted, ws_);
+  if (ws_.free_slip) free_slip_shares(problem_, s, ws_);
   compute_face_fluxes(m, 0.5 * dt, s.u, s.v, s.u, s.v, ws_);
   lagrange_predict(mats, m, s, 0.5 * dt, ws_);
   fill_cell_ghosts(m, bc, ws_.p_force);
@@ -50,10 +52,12 @@ void Simulation::hydro_step(double dt) {
   }
   boundary_impedances(problem_, s, ws_);
   accelerate(m, bc, s, dt, area_weighted, ws_);
+  if (ws_.free_slip) free_slip_accelerate(problem_, s, dt, ws_);
   compute_face_fluxes(m, dt, s.u, s.v, ws_.u1, ws_.v1, ws_);
   compute_work_fluxes(m, dt, s.u, s.v, ws_.u1, ws_.v1, area_weighted, ws_);
   add_boundary_work(problem_, ws_, dt, s);
   lagrange_correct(mats, m, area_weighted, dt, s, ws_);
+  if (ws_.free_slip) free_slip_work(problem_, s, ws_);
   if (ws_.has_strength) update_stresses(problem_, s, ws_, dt);
   if (problem_.numerics.pressure_relaxation) relax_pressures(problem_, s, ws_);
   if (problem_.numerics.crack_opening && ws_.has_strength) open_cracks(problem_, s);

@@ -52,6 +52,7 @@ Simulation::Simulation(const Problem& problem) : problem_(problem), state_(probl
   ws_.allocate(problem_.mesh, solid);
   if (problem_.numerics.projectile_slip) {
     ws_.allocate_slip(problem_.mesh, projectile_side(problem_));
+    if (problem_.numerics.free_slip) ws_.allocate_free_slip(problem_.mesh);
     if (state_.slip_u.size() != state_.u.size()) {
       state_.slip_u.assign(state_.u.size(), 0.0);
       state_.slip_v.assign(state_.u.size(), 0.0);

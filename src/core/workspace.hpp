@@ -40,6 +40,13 @@ struct Workspace {
   std::vector<double> mom_flux_pu, mom_flux_pv;
   std::array<std::vector<double>, 2> side_u, side_v;
   std::vector<double> cell_mass_post_p, cell_fraction_p;
+  // numerics.slip_acceleration = "free" (lagrange/free_slip.hpp; empty otherwise), node-sized:
+  // the four cells' side masses, the relative velocity at the start of the step, the weights
+  // that give each side's solids their side's velocity (1 - chi and -chi at sliding nodes, 0
+  // elsewhere), and the work each side did on the relative motion this step.
+  bool free_slip = false;
+  std::vector<double> slip_mass_p, slip_mass_t, slip_du0, slip_dv0, slip_wp, slip_wt;
+  std::vector<double> slip_work_p, slip_work_t;
 
   // Cell-sized.
   std::vector<double> q_x, q_y;        // directional artificial viscosity
@@ -120,6 +127,12 @@ struct Workspace {
                     &mom_flux_pu, &mom_flux_pv, &side_u[0], &side_u[1], &side_v[0], &side_v[1]})
       a->assign(nn, 0.0);
     for (auto* a : {&cell_mass_post_p, &cell_fraction_p}) a->assign(nc, 0.0);
+  }
+  void allocate_free_slip(const Mesh& mesh) {
+    free_slip = true;
+    for (auto* a : {&slip_mass_p, &slip_mass_t, &slip_du0, &slip_dv0, &slip_wp, &slip_wt,
+                    &slip_work_p, &slip_work_t})
+      a->assign(mesh.node_count(), 0.0);
   }
 };
 

@@ -59,6 +59,11 @@ void update_stresses_with(const Problem& pb, State& s, const Workspace& ws, doub
         const std::size_t n = m.node(i + a, j + b);
         u[a][b] = 0.5 * (s.u[n] + ws.u1[n]);
         v[a][b] = 0.5 * (s.v[n] + ws.v1[n]);
+        if (ws.free_slip) {  // the side's own velocity, time-centred (lagrange/free_slip.hpp)
+          const double w = ws.slip_side[k] ? ws.slip_wp[n] : ws.slip_wt[n];
+          u[a][b] += w * 0.5 * (ws.slip_du0[n] + s.slip_u[n]);
+          v[a][b] += w * 0.5 * (ws.slip_dv0[n] + s.slip_v[n]);
+        }
       }
     const Kinematics kin = solid_rate<kLaminate>(ws, k, c, kinematics(m, i, j, u, v));
     const Moduli md = material_moduli(mat, ms, c, kin.rate);
@@ -89,8 +94,14 @@ void predict_deviators_with(const Problem& pb, State& s, Workspace& ws, double d
     double u[2][2], v[2][2];
     for (int a = 0; a < 2; ++a)
       for (int b = 0; b < 2; ++b) {
-        u[a][b] = s.u[m.node(i + a, j + b)];
-        v[a][b] = s.v[m.node(i + a, j + b)];
+        const std::size_t n = m.node(i + a, j + b);
+        u[a][b] = s.u[n];
+        v[a][b] = s.v[n];
+        if (ws.free_slip) {
+          const double w = ws.slip_side[k] ? ws.slip_wp[n] : ws.slip_wt[n];
+          u[a][b] += w * s.slip_u[n];
+          v[a][b] += w * s.slip_v[n];
+        }
       }
     const Kinematics kin = solid_rate<kLaminate>(ws, k, c, kinematics(m, i, j, u, v));
     const Moduli md = material_moduli(mat, ms, c, kin.rate);

@@ -135,6 +135,14 @@ Problem parse_deck(std::string_view text, const std::vector<std::string>& overri
     root.fail("numerics",
               "numerics.projectile_slip = true needs the projectile's materials: an object named "
               "'projectile' or diagnostics.projectile_materials (with diagnostics.enabled true)");
+  if (p.numerics.free_slip && !p.numerics.projectile_slip)
+    root.fail("numerics",
+              "numerics.slip_acceleration = \"free\" needs numerics.projectile_slip = "
+              "true (the relative velocity it accelerates)");
+  if (p.numerics.free_slip && p.numerics.rz_area_weighted)
+    root.fail("numerics",
+              "numerics.slip_acceleration = \"free\" needs numerics.rz_forces = "
+              "\"volume\" (its side forces are the volume-consistent ones)");
   root.finish();
   if (!diag.ok()) throw DeckError(diag.messages());
   try {

@@ -214,6 +214,8 @@ void read_numerics(TableReader r, Numerics& n) {
   n.crack_opening = r.boolean("crack_opening", n.crack_opening);
   n.kinetic_energy_fix = r.boolean("kinetic_energy_fix", n.kinetic_energy_fix);
   n.projectile_slip = r.boolean("projectile_slip", n.projectile_slip);
+  n.free_slip =
+      r.string("slip_acceleration", n.free_slip ? "free" : "shared", {"shared", "free"}) == "free";
   const std::string method =
       r.string("interface", n.interface == InterfaceMethod::elvira ? "elvira" : "youngs",
                {"elvira", "youngs"});

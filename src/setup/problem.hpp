@@ -99,6 +99,10 @@ struct Numerics {
   // velocity, which the momentum remap carries with each side's own mass fluxes
   // (state/slip_velocity.hpp).
   bool projectile_slip = false;
+  // With projectile_slip: "free" gives each side of a shared node its own tangential
+  // acceleration from its own stresses (a frictionless contact in the Lagrange phase,
+  // lagrange/free_slip.hpp); "shared" (false) gives both the node's acceleration.
+  bool free_slip = false;
   InterfaceMethod interface = InterfaceMethod::elvira;  // PLIC normal (remap/interface_normal.hpp)
   // RZ nodal forces: area-weighted (Wilkins; a = planar force / planar-area mass) or
   // volume-consistent (true face areas / true nodal mass). Identical in planar geometry.

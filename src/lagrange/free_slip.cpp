@@ -1,0 +1,163 @@
+#include "lagrange/free_slip.hpp"
+
+#include <cmath>
+
+#include "lagrange/deviatoric.hpp"
+#include "state/slip_velocity.hpp"
+
+namespace crater {
+
+namespace {
+
+bool interior_node(const Mesh& m, int i, int j) {
+  return i > 0 && i < m.nx && j > 0 && j < m.ny;
+}
+
+// The projectile side's share of cell c: its volume fraction and its partial stresses (the
+// predictor's half-step pressure and deviator of each of its materials times the material's
+// volume fraction).
+struct SidePartial {
+  double phi = 0.0, p = 0.0;
+  Deviator dev{0.0, 0.0, 0.0};
+};
+
+SidePartial side_partial(const State& s, const Workspace& ws, std::size_t c) {
+  SidePartial sp;
+  for (std::size_t k = 1; k < s.mat.size(); ++k) {
+    const double f = s.mat[k].vf[c];
+    if (!ws.slip_side[k] || f <= 0.0) continue;
+    sp.phi += f;
+    sp.p += f * ws.mat[k].p_half[c];
+    if (ws.mat[k].sxx_half.empty()) continue;
+    sp.dev.xx += f * ws.mat[k].sxx_half[c];
+    sp.dev.yy += f * ws.mat[k].syy_half[c];
+    sp.dev.xy += f * ws.mat[k].sxy_half[c];
+  }
+  return sp;
+}
+
+}  // namespace
+
+void free_slip_shares(const Problem& pb, const State& s, Workspace& ws) {
+  const Mesh& m = pb.mesh;
+  // The side fraction, for the interface normal (the remap refills the array after its sweeps).
+#pragma omp parallel for schedule(static)
+  for (int j = -1; j <= m.ny; ++j)
+    for (int i = -1; i <= m.nx; ++i) {
+      const std::size_t c = m.cell(i, j);
+      double phi = 0.0;
+      for (std::size_t k = 1; k < s.mat.size(); ++k)
+        if (ws.slip_side[k] && s.mat[k].vf[c] > 0.0) phi += s.mat[k].vf[c];
+      ws.cell_fraction_p[c] = phi;
+    }
+#pragma omp parallel for schedule(static)
+  for (int j = 0; j <= m.ny; ++j)
+    for (int i = 0; i <= m.nx; ++i) {
+      const std::size_t n = m.node(i, j);
+      double sp = 0.0, st = 0.0;
+      for (int b = -1; b <= 0; ++b)
+        for (int a = -1; a <= 0; ++a) {
+          double total, proj;
+          cell_side_masses(m, s, ws.slip_side, i + a, j + b, total, proj);
+          sp += proj;
+          st += total - proj;
+        }
+      ws.slip_mass_p[n] = sp;
+      ws.slip_mass_t[n] = st;
+      ws.slip_du0[n] = s.slip_u[n];
+      ws.slip_dv0[n] = s.slip_v[n];
+      ws.slip_wp[n] = ws.slip_wt[n] = 0.0;
+      ws.slip_work_p[n] = ws.slip_work_t[n] = 0.0;
+      const double chi = sp + st > 0.0 ? sp / (sp + st) : 0.0;
+      double nx, ny;
+      if (!interior_node(m, i, j) || chi < kMinSideShare || 1.0 - chi < kMinSideShare ||
+          !side_normal(m, ws.cell_fraction_p, i, j, nx, ny))
+        continue;
+      // Sliding node: each side's solids are strained with their own velocity.
+      ws.slip_wp[n] = 1.0 - chi;
+      ws.slip_wt[n] = -chi;
+    }
+}
+
+void free_slip_accelerate(const Problem& pb, State& s, double dt, Workspace& ws) {
+  const Mesh& m = pb.mesh;
+#pragma omp parallel for schedule(static)
+  for (int j = 1; j < m.ny; ++j)
+    for (int i = 1; i < m.nx; ++i) {
+      const std::size_t n = m.node(i, j);
+      if (ws.slip_wp[n] == 0.0) continue;
+      const double chi = -ws.slip_wt[n];
+      const double mass = ws.node_mass[n];
+      const double mp = chi * mass, mt = mass - mp;
+      // The node's whole force, from the velocity accelerate gave it (u1 = u + dt F / m).
+      const double fx = mass * (ws.u1[n] - s.u[n]) / dt, fy = mass * (ws.v1[n] - s.v[n]) / dt;
+      // The projectile side's: the same corner forces (accelerate) of its partial stresses.
+      const int ci[4] = {i - 1, i, i - 1, i}, cj[4] = {j - 1, j - 1, j, j};
+      const int ca[4] = {1, 0, 1, 0}, cb[4] = {1, 1, 0, 0};
+      double px[4], py[4];
+      double fpx = 0.0, fpy = 0.0;
+      for (int q = 0; q < 4; ++q) {
+        const std::size_t c = m.cell(ci[q], cj[q]);
+        const SidePartial sp = side_partial(s, ws, c);
+        px[q] = sp.p + sp.phi * ws.q_x[c];
+        py[q] = sp.p + sp.phi * ws.q_y[c];
+        if (!ws.has_strength) continue;
+        double dfx, dfy;
+        deviatoric_corner_force(sp.dev, corner_geometry(m, ci[q], cj[q]), ca[q], cb[q], dfx, dfy);
+        fpx += dfx;
+        fpy += dfy;
+      }
+      fpx += 0.5 * (m.area_x[m.node(i, j - 1)] * (px[0] - px[1]) +
+                    m.area_x[m.node(i, j)] * (px[2] - px[3]));
+      fpy += 0.5 * (m.area_y[m.node(i - 1, j)] * (py[0] - py[2]) +
+                    m.area_y[m.node(i, j)] * (py[1] - py[3]));
+      double nx, ny;
+      side_normal(m, ws.cell_fraction_p, i, j, nx, ny);
+      const double tx = -ny, ty = nx;
+      const double fp_t = fpx * tx + fpy * ty, ft_t = (fx - fpx) * tx + (fy - fpy) * ty;
+      const double d0 = s.slip_u[n] * tx + s.slip_v[n] * ty;
+      const double d0n = s.slip_u[n] * nx + s.slip_v[n] * ny;
+      const double d1 = d0 + dt * (fp_t / mp - ft_t / mt);
+      const double dmid = 0.5 * (d0 + d1);
+      ws.slip_du0[n] = d0 * tx;
+      ws.slip_dv0[n] = d0 * ty;
+      s.slip_u[n] = d1 * tx;
+      s.slip_v[n] = d1 * ty;
+      // The work of each side on the relative motion; the normal part the tangent drops (what
+      // the remap left of it, a round-off) becomes heat on both sides by mass.
+      const double dropped = 0.5 * chi * (1.0 - chi) * mass * d0n * d0n;
+      ws.slip_work_p[n] = dt * (1.0 - chi) * dmid * fp_t - chi * dropped;
+      ws.slip_work_t[n] = -dt * chi * dmid * ft_t - (1.0 - chi) * dropped;
+    }
+}
+
+void free_slip_work(const Problem& pb, State& s, const Workspace& ws) {
+  const Mesh& m = pb.mesh;
+  const std::size_t nmat = s.mat.size();
+#pragma omp parallel for schedule(static)
+  for (int j = 0; j < m.ny; ++j)
+    for (int i = 0; i < m.nx; ++i) {
+      double total, proj;
+      cell_side_masses(m, s, ws.slip_side, i, j, total, proj);
+      const double rest = total - proj;
+      double ep = 0.0, et = 0.0;
+      for (int b = 0; b < 2; ++b)
+        for (int a = 0; a < 2; ++a) {
+          const std::size_t n = m.node(i + a, j + b);
+          if (ws.slip_work_p[n] != 0.0 && ws.slip_mass_p[n] > 0.0)
+            ep += ws.slip_work_p[n] * proj / ws.slip_mass_p[n];
+          if (ws.slip_work_t[n] != 0.0 && ws.slip_mass_t[n] > 0.0)
+            et += ws.slip_work_t[n] * rest / ws.slip_mass_t[n];
+        }
+      if (ep == 0.0 && et == 0.0) continue;
+      const std::size_t c = m.cell(i, j);
+      for (std::size_t k = 1; k < nmat; ++k) {
+        MaterialState& ms = s.mat[k];
+        if (ms.vf[c] <= 0.0) continue;
+        if (ws.slip_side[k] && proj > 0.0) ms.sie[c] -= ep / proj;
+        if (!ws.slip_side[k] && rest > 0.0) ms.sie[c] -= et / rest;
+      }
+    }
+}
+
+}  // namespace crater
