@@ -199,6 +199,14 @@ TEST(StudyRegression, EppAt4500PassesTheDustAt12um) {
 // 6.25 um: PPD/d_p 7.28 (4.74, 5.67, 6.69 at 50, 25, 12.5 um; order 0.79); extrapolated,
 // 8.1-8.3 d_p, which puts 3500 m/s (6.1-6.3 d_p at every resolution down to 6.25 um) at
 // 73-78 % of it: the criterion's edge, even converged (docs/study.md).
+//
+// Session 16: the R1 drag's excess is a numerical friction, and numerics.slip_acceleration =
+// "free" (lagrange/free_slip.hpp) removes it. The test below holds with free slip. The PPD/d_p
+// at 25 um and 4.5 us is 3.63, 5.42, 6.25, 6.38, 6.33, 5.64, 5.49, 5.69, 5.77 and 5.52 at 1100,
+// 1500, 1800, 2000, 2300, 2685, 3000, 3200, 3500 and 4500 m/s. So the peak is at 2000 m/s and
+// 3500 m/s is at 90 % of it: the fall to 75 % is still missing. At 12.5 um free slip gives 6.08
+// at 3500 m/s, heading for the 6.1-6.2 of the runs without slip: it changes the error, not the
+// converged answer.
 TEST(StudyRegression, DISABLED_PpdPeakBetween1700And2700AndFallBy3500At25um) {
   const fs::path base = scratch("peak");
   const std::vector<double> speeds = {1100, 1800, 2300, 2685, 3200, 3500};
@@ -209,6 +217,27 @@ TEST(StudyRegression, DISABLED_PpdPeakBetween1700And2700AndFallBy3500At25um) {
   EXPECT_GE(speeds[peak], 1700.0);
   EXPECT_LE(speeds[peak], 2700.0);
   EXPECT_LT(s.ppd[5], 0.75 * s.ppd[peak]);
+  fs::remove_all(base);
+}
+
+// With free slip (the session 16 note above), the PPD maximum lies in the band at 25 um:
+// 6.38 d_p at 2000 m/s against 5.42, 5.64 and 5.69 at 1500, 2685 and 3200 m/s. The margin, 13 %
+// to the next speed, is far above what a change of round-off moves (below 1 %). The crater
+// still widens with velocity (4.32, 5.02, 6.23, 6.83 d_p).
+TEST(StudyRegression, PpdPeakBetween1700And2700At25umWithFreeSlip) {
+  const fs::path base = scratch("peak_free_slip");
+  const std::vector<double> speeds = {1500, 2000, 2685, 3200};
+  const SpeedSweep s = speed_sweep(base / "speed", speeds,
+                                   "--set mesh.cell_size=25e-6 --set time.end=4.5e-6 "
+                                   "--set numerics.projectile_slip=true "
+                                   "--set 'numerics.slip_acceleration=\"free\"'");
+  ASSERT_EQ(s.ppd.size(), speeds.size());
+  const auto peak = std::max_element(s.ppd.begin(), s.ppd.end()) - s.ppd.begin();
+  EXPECT_GE(speeds[peak], 1700.0);
+  EXPECT_LE(speeds[peak], 2700.0);
+  EXPECT_GT(s.ppd[0], 0.0);
+  for (std::size_t k = 1; k < speeds.size(); ++k)
+    EXPECT_GE(s.diam[k], s.diam[k - 1] - 0.05) << speeds[k] << " m/s";  // one 25 um cell
   fs::remove_all(base);
 }
 
