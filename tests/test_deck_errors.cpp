@@ -105,6 +105,9 @@ TEST(DeckErrors, FreeSlipNeedsProjectileSlip) {
                {"numerics.slip_acceleration = \"free\"", "numerics.projectile_slip = true"});
   expect_error(kBase + "[numerics]\nslip_acceleration = \"frictionless\"\n",
                {"numerics.slip_acceleration", "frictionless", "shared", "free"});
+  expect_error(kBase + "[numerics]\nslip_friction = 0.2\n",
+               {"numerics.slip_friction > 0", "numerics.slip_acceleration = \"free\""});
+  expect_error(kBase + "[numerics]\nslip_friction = 3.0\n", {"numerics.slip_friction", "3"});
 }
 
 TEST(DeckErrors, UnknownMaterialListsTheDefinedOnes) {

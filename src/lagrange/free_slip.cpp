@@ -1,5 +1,6 @@
 #include "lagrange/free_slip.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "lagrange/deviatoric.hpp"
@@ -117,8 +118,19 @@ void free_slip_accelerate(const Problem& pb, State& s, double dt, Workspace& ws)
       const double fp_t = fpx * tx + fpy * ty, ft_t = (fx - fpx) * tx + (fy - fpy) * ty;
       const double d0 = s.slip_u[n] * tx + s.slip_v[n] * ty;
       const double d0n = s.slip_u[n] * nx + s.slip_v[n] * ny;
-      const double d1 = d0 + dt * (fp_t / mp - ft_t / mt);
+      const double d_free = d0 + dt * (fp_t / mp - ft_t / mt);
+      // Coulomb friction (numerics.slip_friction = mu): the sides press on each other with the
+      // normal force N = chi F.n - F_p.n (> 0 in compression), and friction takes at most
+      // mu N dt of impulse from the sliding, never reversing it (at rest it sticks).
+      const double mu_red = chi * (1.0 - chi) * mass;
+      double d1 = d_free;
+      if (pb.numerics.slip_friction > 0.0) {
+        const double normal = chi * (fx * nx + fy * ny) - (fpx * nx + fpy * ny);
+        const double dmax = pb.numerics.slip_friction * std::max(normal, 0.0) * dt / mu_red;
+        d1 = std::abs(d_free) <= dmax ? 0.0 : d_free - std::copysign(dmax, d_free);
+      }
       const double dmid = 0.5 * (d0 + d1);
+      const double friction_work = mu_red * dmid * (d1 - d_free);  // <= 0: heat
       ws.slip_du0[n] = d0 * tx;
       ws.slip_dv0[n] = d0 * ty;
       s.slip_u[n] = d1 * tx;
@@ -126,8 +138,8 @@ void free_slip_accelerate(const Problem& pb, State& s, double dt, Workspace& ws)
       // The work of each side on the relative motion; the normal part the tangent drops (what
       // the remap left of it, a round-off) becomes heat on both sides by mass.
       const double dropped = 0.5 * chi * (1.0 - chi) * mass * d0n * d0n;
-      ws.slip_work_p[n] = dt * (1.0 - chi) * dmid * fp_t - chi * dropped;
-      ws.slip_work_t[n] = -dt * chi * dmid * ft_t - (1.0 - chi) * dropped;
+      ws.slip_work_p[n] = dt * (1.0 - chi) * dmid * fp_t + chi * (friction_work - dropped);
+      ws.slip_work_t[n] = -dt * chi * dmid * ft_t + (1.0 - chi) * (friction_work - dropped);
     }
 }
 

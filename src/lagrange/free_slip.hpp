@@ -18,6 +18,10 @@
 // the relative motion's kinetic energy, comes out of that side's internal energy in the node's
 // four cells (shared by their side masses), so the total energy is kept.
 //
+// numerics.slip_friction = mu > 0 adds Coulomb friction to the sliding: the sides press on each
+// other with N = chi F.n - F_p.n, and friction takes at most mu N dt of impulse a step from the
+// relative motion (sticking where that stops it); its work becomes heat on both sides by mass.
+//
 // Only interior nodes where each side holds at least kMinSideShare of the mass slide: a side
 // with a sliver of mass would take an acceleration F / m of no meaning.
 #include "core/workspace.hpp"

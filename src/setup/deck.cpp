@@ -139,6 +139,10 @@ Problem parse_deck(std::string_view text, const std::vector<std::string>& overri
     root.fail("numerics",
               "numerics.slip_acceleration = \"free\" needs numerics.projectile_slip = "
               "true (the relative velocity it accelerates)");
+  if (p.numerics.slip_friction > 0.0 && !p.numerics.free_slip)
+    root.fail("numerics",
+              "numerics.slip_friction > 0 needs numerics.slip_acceleration = "
+              "\"free\" (the friction acts on the free sliding)");
   if (p.numerics.free_slip && p.numerics.rz_area_weighted)
     root.fail("numerics",
               "numerics.slip_acceleration = \"free\" needs numerics.rz_forces = "

@@ -216,6 +216,7 @@ void read_numerics(TableReader r, Numerics& n) {
   n.projectile_slip = r.boolean("projectile_slip", n.projectile_slip);
   n.free_slip =
       r.string("slip_acceleration", n.free_slip ? "free" : "shared", {"shared", "free"}) == "free";
+  n.slip_friction = r.number("slip_friction", n.slip_friction, Range::closed(0.0, 2.0));
   const std::string method =
       r.string("interface", n.interface == InterfaceMethod::elvira ? "elvira" : "youngs",
                {"elvira", "youngs"});

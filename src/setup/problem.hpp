@@ -103,6 +103,8 @@ struct Numerics {
   // acceleration from its own stresses (a frictionless contact in the Lagrange phase,
   // lagrange/free_slip.hpp); "shared" (false) gives both the node's acceleration.
   bool free_slip = false;
+  // With free_slip: Coulomb friction coefficient of the sliding (0: frictionless).
+  double slip_friction = 0.0;
   InterfaceMethod interface = InterfaceMethod::elvira;  // PLIC normal (remap/interface_normal.hpp)
   // RZ nodal forces: area-weighted (Wilkins; a = planar force / planar-area mass) or
   // volume-consistent (true face areas / true nodal mass). Identical in planar geometry.
