@@ -204,9 +204,9 @@ TEST(StudyRegression, EppAt4500PassesTheDustAt12um) {
 // "free" (lagrange/free_slip.hpp) removes it. The test below holds with free slip. The PPD/d_p
 // at 25 um and 4.5 us is 3.63, 5.42, 6.25, 6.38, 6.33, 5.64, 5.49, 5.69, 5.77 and 5.52 at 1100,
 // 1500, 1800, 2000, 2300, 2685, 3000, 3200, 3500 and 4500 m/s. So the peak is at 2000 m/s and
-// 3500 m/s is at 90 % of it: the fall to 75 % is still missing. At 12.5 um free slip gives 6.08
-// at 3500 m/s, heading for the 6.1-6.2 of the runs without slip: it changes the error, not the
-// converged answer.
+// 3500 m/s is at 90 % of it: the fall to 75 % is still missing. At 12.5 um free slip gives 6.98,
+// 5.60 and 6.08 at 2000, 2685 and 3500 m/s (3500 at 87 %). It heads for the same limits as the
+// runs without slip: it changes the error, not the converged answer.
 TEST(StudyRegression, DISABLED_PpdPeakBetween1700And2700AndFallBy3500At25um) {
   const fs::path base = scratch("peak");
   const std::vector<double> speeds = {1100, 1800, 2300, 2685, 3200, 3500};
