@@ -41,7 +41,8 @@ SidePartial side_partial(const State& s, const Workspace& ws, std::size_t c) {
 
 void free_slip_shares(const Problem& pb, const State& s, Workspace& ws) {
   const Mesh& m = pb.mesh;
-  // The side fraction, for the interface normal (the remap refills the array after its sweeps).
+  // Each cell's side fraction, for the interface normal (the remap refills cell_fraction_p
+  // after its sweeps), and its side masses (0 in ghost cells), which the Lagrange phase keeps.
 #pragma omp parallel for schedule(static)
   for (int j = -1; j <= m.ny; ++j)
     for (int i = -1; i <= m.nx; ++i) {
@@ -50,6 +51,10 @@ void free_slip_shares(const Problem& pb, const State& s, Workspace& ws) {
       for (std::size_t k = 1; k < s.mat.size(); ++k)
         if (ws.slip_side[k] && s.mat[k].vf[c] > 0.0) phi += s.mat[k].vf[c];
       ws.cell_fraction_p[c] = phi;
+      double total, proj;
+      cell_side_masses(m, s, ws.slip_side, i, j, total, proj);
+      ws.slip_cell_mass_p[c] = proj;
+      ws.slip_cell_mass_t[c] = total - proj;
     }
 #pragma omp parallel for schedule(static)
   for (int j = 0; j <= m.ny; ++j)
@@ -58,10 +63,9 @@ void free_slip_shares(const Problem& pb, const State& s, Workspace& ws) {
       double sp = 0.0, st = 0.0;
       for (int b = -1; b <= 0; ++b)
         for (int a = -1; a <= 0; ++a) {
-          double total, proj;
-          cell_side_masses(m, s, ws.slip_side, i + a, j + b, total, proj);
-          sp += proj;
-          st += total - proj;
+          const std::size_t c = m.cell(i + a, j + b);
+          sp += ws.slip_cell_mass_p[c];
+          st += ws.slip_cell_mass_t[c];
         }
       ws.slip_mass_p[n] = sp;
       ws.slip_mass_t[n] = st;
@@ -149,9 +153,8 @@ void free_slip_work(const Problem& pb, State& s, const Workspace& ws) {
 #pragma omp parallel for schedule(static)
   for (int j = 0; j < m.ny; ++j)
     for (int i = 0; i < m.nx; ++i) {
-      double total, proj;
-      cell_side_masses(m, s, ws.slip_side, i, j, total, proj);
-      const double rest = total - proj;
+      const std::size_t c = m.cell(i, j);
+      const double proj = ws.slip_cell_mass_p[c], rest = ws.slip_cell_mass_t[c];
       double ep = 0.0, et = 0.0;
       for (int b = 0; b < 2; ++b)
         for (int a = 0; a < 2; ++a) {
@@ -162,7 +165,6 @@ void free_slip_work(const Problem& pb, State& s, const Workspace& ws) {
             et += ws.slip_work_t[n] * rest / ws.slip_mass_t[n];
         }
       if (ep == 0.0 && et == 0.0) continue;
-      const std::size_t c = m.cell(i, j);
       for (std::size_t k = 1; k < nmat; ++k) {
         MaterialState& ms = s.mat[k];
         if (ms.vf[c] <= 0.0) continue;

@@ -32,8 +32,9 @@ namespace crater {
 inline constexpr double kMinSideShare = 0.02;
 
 // At the start of the step (the state's masses, which the Lagrange phase does not change): each
-// node's projectile share chi, its four cells' side masses, and the relative velocity at the
-// start (ws.slip_chi, slip_mass_p/t, slip_du0/dv0).
+// cell's side masses (ws.slip_cell_mass_p/t), each node's four cells' sums (slip_mass_p/t), the
+// sliding nodes and their side-velocity weights 1 - chi and -chi (slip_wp/wt, 0 at the others),
+// and the relative velocity at the start (slip_du0/dv0).
 void free_slip_shares(const Problem& pb, const State& s, Workspace& ws);
 
 // After `accelerate`: the relative velocity's tangential update at the sliding nodes (s.slip_u,
