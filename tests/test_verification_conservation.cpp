@@ -39,6 +39,14 @@ std::vector<double> check_conservation(const char* deck,
   return sim.state().mat[1].sie;
 }
 
+// The largest difference between two runs' energies, cell by cell: an option that changes
+// nothing leaves it at 0.
+double largest_difference(const std::vector<double>& a, const std::vector<double>& b) {
+  double d = 0.0;
+  for (std::size_t c = 0; c < a.size(); ++c) d = std::max(d, std::abs(a[c] - b[c]));
+  return d;
+}
+
 // Artificial heat conduction (numerics.heat_*) moves energy between cells face by face: the
 // totals stay exact. The blasts are two gases, so it also runs beside (not across) an interface.
 const std::vector<std::string> kHeatConduction = {"numerics.heat_linear=1.0",
@@ -66,9 +74,7 @@ const std::vector<std::string> kSlip = {"numerics.projectile_slip=true"};
 TEST(VerificationConservation, SphereIntoPlateWithProjectileSlip) {
   const std::vector<double> off = check_conservation("sphere_into_plate.toml");
   const std::vector<double> on = check_conservation("sphere_into_plate.toml", kSlip);
-  double diff = 0.0;  // it did act
-  for (std::size_t c = 0; c < on.size(); ++c) diff = std::max(diff, std::abs(on[c] - off[c]));
-  EXPECT_GT(diff, 0.0);
+  EXPECT_GT(largest_difference(on, off), 0.0);  // it did act
 }
 
 // numerics.slip_acceleration = "free" (lagrange/free_slip.hpp): each side's work on the relative
@@ -80,28 +86,20 @@ const std::vector<std::string> kFreeSlip = {"numerics.projectile_slip=true",
 TEST(VerificationConservation, SphereIntoPlateWithFreeSlip) {
   const std::vector<double> shared = check_conservation("sphere_into_plate.toml", kSlip);
   const std::vector<double> free = check_conservation("sphere_into_plate.toml", kFreeSlip);
-  double diff = 0.0;
-  for (std::size_t c = 0; c < free.size(); ++c)
-    diff = std::max(diff, std::abs(free[c] - shared[c]));
-  EXPECT_GT(diff, 0.0);
+  EXPECT_GT(largest_difference(free, shared), 0.0);
   // Coulomb friction on the sliding (numerics.slip_friction): its work becomes heat, so the
   // total stays exact (measured 4.2e-11), and it acts.
   std::vector<std::string> friction = kFreeSlip;
   friction.emplace_back("numerics.slip_friction=0.2");
   const std::vector<double> rubbed = check_conservation("sphere_into_plate.toml", friction);
-  double fdiff = 0.0;
-  for (std::size_t c = 0; c < free.size(); ++c)
-    fdiff = std::max(fdiff, std::abs(rubbed[c] - free[c]));
-  EXPECT_GT(fdiff, 0.0);
+  EXPECT_GT(largest_difference(rubbed, free), 0.0);
 }
 
 TEST(VerificationConservation, BlastSphereRZWithHeatConduction) {
   const std::vector<double> off = check_conservation("blast_sphere_rz.toml");
   const std::vector<double> on = check_conservation("blast_sphere_rz.toml", kHeatConduction);
   // It did act: the energies differ from the run without it.
-  double diff = 0.0;
-  for (std::size_t c = 0; c < on.size(); ++c) diff = std::max(diff, std::abs(on[c] - off[c]));
-  EXPECT_GT(diff, 0.0);
+  EXPECT_GT(largest_difference(on, off), 0.0);
 }
 
 // Bitwise equality of two arrays (NaN-safe, -0 vs +0 distinguished). Returns the mismatches.
