@@ -112,14 +112,15 @@ TEST(VerificationSlip, MassChangingSidesKeepsMomentumAndEnergy) {
   ASSERT_NEAR(s.slip_u[n], 200.0, 1e-9);
   const double u0 = s.u[n];
   std::vector<double> total(m.cell_count()), proj(m.cell_count()), heat(m.node_count());
-  side_cell_masses(pb, s, total, proj);
+  const std::vector<char> side = projectile_side(pb);
+  side_cell_masses(m, side, s, total, proj);
   const double e0 = sim.totals().total_energy();
   // A tenth of cell c's fluid becomes slab (same density, same specific energy).
   s.mat[slab].vf[c] = 0.1;
   s.mat[slab].rho[c] = s.mat[fluid].rho[c];
   s.mat[slab].sie[c] = s.mat[fluid].sie[c];
   s.mat[fluid].vf[c] = 0.9;
-  merge_side_mass_changes(pb, total, proj, heat, s);
+  merge_side_mass_changes(m, side, total, proj, heat, s);
   // The node's four cells: two slab (below), two fluid (above), one of those now 10 % slab; all
   // the same mass M: p0 = 2 M / 4, p1 = 2.1 M / 4.
   EXPECT_NEAR(s.slip_u[n], 200.0 * 2.0 / 2.1, 1e-9);

@@ -75,10 +75,12 @@ void Simulation::hydro_step(double dt) {
   add_boundary_remap_flow(second, problem_, ws_, s);
   remap_momentum(second, problem_, s, ws_);
   // With slip, mass the clean-up hands to the other side takes its side's momentum along.
-  if (!s.slip_u.empty()) side_cell_masses(problem_, s, ws_.cell_mass_post, ws_.cell_mass_post_p);
+  if (!s.slip_u.empty())
+    side_cell_masses(problem_.mesh, ws_.slip_side, s, ws_.cell_mass_post, ws_.cell_mass_post_p);
   clean_small_fractions(problem_, s);
   if (!s.slip_u.empty())
-    merge_side_mass_changes(problem_, ws_.cell_mass_post, ws_.cell_mass_post_p, ws_.ke_defect, s);
+    merge_side_mass_changes(problem_.mesh, ws_.slip_side, ws_.cell_mass_post, ws_.cell_mass_post_p,
+                            ws_.ke_defect, s);
   conduct_heat(m, problem_.numerics, dt, s, ws_);
 
   prepare_state();

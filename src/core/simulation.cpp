@@ -247,7 +247,7 @@ ConservedTotals Simulation::totals() const {
     }
   t.mass = mass;
   t.internal_energy = ie;
-  t.kinetic_energy = ke + slip_kinetic_energy(problem_, state_);
+  t.kinetic_energy = ke + slip_kinetic_energy(problem_.mesh, ws_.slip_side, state_);
   t.momentum_x = px;
   t.momentum_y = py;
   t.mass_out = state_.mass_out;

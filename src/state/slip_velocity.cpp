@@ -106,10 +106,8 @@ void node_side_masses(const Mesh& m, const State& s, const std::vector<char>& si
 
 }  // namespace
 
-void side_cell_masses(const Problem& pb, const State& s, std::vector<double>& total,
-                      std::vector<double>& projectile) {
-  const Mesh& m = pb.mesh;
-  const std::vector<char> side = projectile_side(pb);
+void side_cell_masses(const Mesh& m, const std::vector<char>& side, const State& s,
+                      std::vector<double>& total, std::vector<double>& projectile) {
   std::fill(total.begin(), total.end(), 0.0);
   std::fill(projectile.begin(), projectile.end(), 0.0);
 #pragma omp parallel for schedule(static)
@@ -120,11 +118,10 @@ void side_cell_masses(const Problem& pb, const State& s, std::vector<double>& to
     }
 }
 
-void merge_side_mass_changes(const Problem& pb, const std::vector<double>& total_before,
+void merge_side_mass_changes(const Mesh& m, const std::vector<char>& side,
+                             const std::vector<double>& total_before,
                              const std::vector<double>& projectile_before,
                              std::vector<double>& node_heat, State& s) {
-  const Mesh& m = pb.mesh;
-  const std::vector<char> side = projectile_side(pb);
   bool any = false;
 #pragma omp parallel for schedule(static) reduction(|| : any)
   for (int j = 0; j <= m.ny; ++j)
@@ -175,10 +172,8 @@ void merge_side_mass_changes(const Problem& pb, const std::vector<double>& total
     }
 }
 
-double slip_kinetic_energy(const Problem& pb, const State& s) {
+double slip_kinetic_energy(const Mesh& m, const std::vector<char>& side, const State& s) {
   if (s.slip_u.empty()) return 0.0;
-  const Mesh& m = pb.mesh;
-  const std::vector<char> side = projectile_side(pb);
   double ke = 0.0;
 #pragma omp parallel for schedule(static) reduction(+ : ke)
   for (int j = 0; j <= m.ny; ++j)

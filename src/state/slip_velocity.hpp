@@ -62,9 +62,10 @@ void initial_slip_velocities(const Mesh& m, const Boundaries& bc, const std::vec
                              const std::vector<double>& mom_y, SideMoments& sides, State& s);
 
 // Each interior cell's mass and its projectile side's mass (0 in ghost cells), as totals() and
-// slip_kinetic_energy() count them.
-void side_cell_masses(const Problem& pb, const State& s, std::vector<double>& total,
-                      std::vector<double>& projectile);
+// slip_kinetic_energy() count them. `side`: projectile_side(), built once (Workspace::slip_side)
+// so that the time loop allocates nothing.
+void side_cell_masses(const Mesh& m, const std::vector<char>& side, const State& s,
+                      std::vector<double>& total, std::vector<double>& projectile);
 
 // After a step that moved mass between the sides within cells (the clean-up hands slivers and
 // dust to another material): at each node with relative motion whose projectile share changed
@@ -73,7 +74,8 @@ void side_cell_masses(const Problem& pb, const State& s, std::vector<double>& to
 // velocity unchanged), and the relative motion's kinetic energy that this merge frees heats the
 // node's cells in proportion to their mass, so the total stays exact. `node_heat` (node-sized)
 // holds on return the energy each node freed per unit of its mass.
-void merge_side_mass_changes(const Problem& pb, const std::vector<double>& total_before,
+void merge_side_mass_changes(const Mesh& m, const std::vector<char>& side,
+                             const std::vector<double>& total_before,
                              const std::vector<double>& projectile_before,
                              std::vector<double>& node_heat, State& s);
 
@@ -88,6 +90,6 @@ bool side_normal(const Mesh& m, const std::vector<double>& fraction, int i, int 
 
 // Kinetic energy of the relative motion, sum over the nodes of mu du^2 / 2 with the nodal side
 // masses (a quarter of each interior cell's), the part State::u, v do not carry.
-double slip_kinetic_energy(const Problem& pb, const State& s);
+double slip_kinetic_energy(const Mesh& m, const std::vector<char>& side, const State& s);
 
 }  // namespace crater
