@@ -37,5 +37,20 @@ TEST(DamageSpall, NoCriterionNeverFails) {
   for (double d : {0.0, 0.3, 0.7, 1.0}) EXPECT_FALSE(damage::spall_fails(1e30, none, d)) << d;
 }
 
+TEST(DamageSpall, PressureKeepsNoTensionBeyondTheCapacity) {
+  // Intact: -6 GPa at most; 30 % failed: -4.2 GPa; a pressure above the floor is untouched.
+  EXPECT_DOUBLE_EQ(damage::limit_tension(-3.7e13, kSigma, 0.0), -6e9);
+  EXPECT_DOUBLE_EQ(damage::limit_tension(-5e9, kSigma, 0.3), -4.2e9);
+  EXPECT_DOUBLE_EQ(damage::limit_tension(-1e9, kSigma, 0.3), -1e9);
+  EXPECT_DOUBLE_EQ(damage::limit_tension(2e10, kSigma, 0.0), 2e10);
+  // Failed: no tension at all (the paper's cavitation), compression kept.
+  EXPECT_DOUBLE_EQ(damage::limit_tension(-1e9, kSigma, 0.6), 0.0);
+  EXPECT_DOUBLE_EQ(damage::limit_tension(3e9, kSigma, 1.0), 3e9);
+  // No criterion: the EOS tension stands, whatever the damage below 1/2.
+  const double none = std::numeric_limits<double>::infinity();
+  EXPECT_DOUBLE_EQ(damage::limit_tension(-3.7e13, none, 0.0), -3.7e13);
+  EXPECT_DOUBLE_EQ(damage::limit_tension(-3.7e13, none, 0.49), -3.7e13);
+}
+
 }  // namespace
 }  // namespace crater

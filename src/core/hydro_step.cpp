@@ -13,6 +13,11 @@
 //     7. sweep 2: the same in the other direction, back to the fixed mesh volumes
 //     8. clean-up of tiny fractions; artificial heat conduction (optional); EOS and mixture
 //        for the next step
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+
 #include "core/boundary_flow.hpp"
 #include "core/simulation.hpp"
 #include "lagrange/absorbing_boundary.hpp"
@@ -30,6 +35,24 @@
 #include "state/slip_velocity.hpp"
 
 namespace crater {
+
+void Simulation::throw_inverted_cell(std::size_t c, double dt) const {
+  const Mesh& m = problem_.mesh;
+  const int i = static_cast<int>(c % static_cast<std::size_t>(m.sx)) - NG;
+  const int j = static_cast<int>(c / static_cast<std::size_t>(m.sx)) - NG;
+  double speed = 0.0;  // the fastest of its nodes at the end of the step
+  for (const std::size_t n :
+       {m.node(i, j), m.node(i + 1, j), m.node(i, j + 1), m.node(i + 1, j + 1)})
+    speed = std::max(speed, std::hypot(ws_.u1[n], ws_.v1[n]));
+  throw PhysicsError(
+      fmt::format(
+          "cell ({}, {}) [x = {:.6g}, y = {:.6g}] turned inside out in the Lagrange phase "
+          "of step {}, t = {:.6g} s (dt = {:.3g} s): its volume, or a material's share of "
+          "it, is not positive; its fastest node moves at {:.4g} m/s, {:.3g} cells per step",
+          i, j, m.x_cell(i), m.y_cell(j), state_.step, state_.time, dt, speed,
+          speed * dt / std::min(m.width_x(i), m.width_y(j))),
+      state_.step, state_.time, i, j, "");
+}
 
 void Simulation::hydro_step(double dt) {
   const Mesh& m = problem_.mesh;
@@ -56,7 +79,8 @@ void Simulation::hydro_step(double dt) {
   compute_face_fluxes(m, dt, s.u, s.v, ws_.u1, ws_.v1, ws_);
   compute_work_fluxes(m, dt, s.u, s.v, ws_.u1, ws_.v1, area_weighted, ws_);
   add_boundary_work(problem_, ws_, dt, s);
-  lagrange_correct(mats, m, area_weighted, dt, s, ws_);
+  if (const long bad = lagrange_correct(mats, m, area_weighted, dt, s, ws_); bad >= 0)
+    throw_inverted_cell(static_cast<std::size_t>(bad), dt);
   if (ws_.free_slip) free_slip_work(problem_, s, ws_);
   if (ws_.has_strength) update_stresses(problem_, s, ws_, dt);
   if (problem_.numerics.pressure_relaxation) relax_pressures(problem_, s, ws_);

@@ -65,6 +65,8 @@ class Simulation {
   void prepare_state();  // ghosts, EOS and mixture of the current cell state
   void check_state() const;
   void hydro_step(double dt);
+  // Stops the run (PhysicsError) at cell `c` (m.cell index) that lagrange_correct found inverted.
+  [[noreturn]] void throw_inverted_cell(std::size_t c, double dt) const;
 
   Problem problem_;
   State state_;

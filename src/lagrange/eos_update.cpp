@@ -5,6 +5,7 @@
 
 #include "lagrange/crack_opening.hpp"
 #include "lagrange/material_response.hpp"
+#include "materials/damage/spall.hpp"
 
 namespace crater {
 
@@ -61,14 +62,16 @@ void update_material_eos(const std::vector<Material>& materials, const Mesh& mes
       continue;
     }
     const bool damaged = ms.has_strength();
+    const double spall = materials[m].spall_strength;
     std::visit(
         [&](const auto& eos) {
 #pragma omp parallel for schedule(static)
           for (long c = 0; c < n; ++c) {
             if (ms.vf[c] <= 0.0) continue;
             const eos::Point pt = eos.eval(ms.rho[c], ms.sie[c]);
-            // Damaged material carries no tension (the paper's cavitation algorithm).
-            ms.p[c] = damaged && is_failed(ms.damage[c]) ? std::max(pt.p, 0.0) : pt.p;
+            // Failed material carries no tension (the paper's cavitation algorithm), intact
+            // material none beyond its tensile capacity (damage/spall.hpp limit_tension).
+            ms.p[c] = damaged ? damage::limit_tension(pt.p, spall, ms.damage[c]) : pt.p;
             ms.c2[c] = pt.c2;
           }
         },
@@ -96,7 +99,7 @@ void material_pressure(const Material& mat, const MaterialState& ms, const std::
         for (long c = 0; c < n; ++c) {
           if (vf[c] <= 0.0) continue;
           const double p = eos.eval(rho[c], sie[c]).p;
-          p_out[c] = damaged && is_failed(ms.damage[c]) ? std::max(p, 0.0) : p;
+          p_out[c] = damaged ? damage::limit_tension(p, mat.spall_strength, ms.damage[c]) : p;
         }
       },
       mat.eos);

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 
 #include "lagrange/absorbing_boundary.hpp"
 #include "lagrange/cell_kinematics.hpp"
@@ -264,12 +265,13 @@ double laminate_extra_work(const Workspace& ws, std::size_t c, const Deviator& d
 
 }  // namespace
 
-void lagrange_correct(const std::vector<Material>& materials, const Mesh& m, bool area_weighted,
+long lagrange_correct(const std::vector<Material>& materials, const Mesh& m, bool area_weighted,
                       double dt, State& s, Workspace& ws) {
   const std::size_t nmat = materials.size();
   const std::vector<double>& work_x = area_weighted ? ws.work_flux_x : ws.vol_flux_x;
   const std::vector<double>& work_y = area_weighted ? ws.work_flux_y : ws.vol_flux_y;
-#pragma omp parallel for schedule(static)
+  long inverted = std::numeric_limits<long>::max();
+#pragma omp parallel for schedule(static) reduction(min : inverted)
   for (int j = 0; j < m.ny; ++j) {
     std::array<double, kMaxMaterials> dvm, dE;
     for (int i = 0; i < m.nx; ++i) {
@@ -352,10 +354,13 @@ void lagrange_correct(const std::vector<Material>& materials, const Mesh& m, boo
           }
         }
       }
+      // (NaN is left to the end-of-step check, which names it as non-finite.)
+      if (VL <= 0.0) inverted = std::min(inverted, static_cast<long>(c));
       for (std::size_t k = 0; k < nmat; ++k) {
         MaterialState& ms = s.mat[k];
         if (ms.vf[c] <= 0.0) continue;
         const double vm = ms.vf[c] * V + dvm[k];
+        if (k > 0 && vm <= 0.0) inverted = std::min(inverted, static_cast<long>(c));
         if (k > 0) {
           const double mass = ms.vf[c] * ms.rho[c] * V;
           ms.sie[c] += dE[k] / mass;
@@ -365,6 +370,7 @@ void lagrange_correct(const std::vector<Material>& materials, const Mesh& m, boo
       }
     }
   }
+  return inverted == std::numeric_limits<long>::max() ? -1 : inverted;
 }
 
 }  // namespace crater

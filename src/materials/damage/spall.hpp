@@ -22,6 +22,19 @@ inline double tensile_capacity(double sigma, double d) {
   return is_failed(d) ? sigma : (1.0 - d) * sigma;
 }
 
+// The EOS pressure `p` a solid of spall strength `sigma` and damage `d` carries: a failed cell
+// none below zero (the paper's cavitation), an intact one none below -tensile_capacity (a mean
+// tension beyond it would make the first principal stress exceed it, so the stress update fails
+// the cell in the same step; the limit only stops the forces of that step, computed before it,
+// from using the EOS tension). Without it, steel that the remap had mixed back below D = 1/2 in
+// a cell stretched to 6 % of its density pulled with the EOS's -3.7e13 Pa on a light node, which
+// moved 1e6 m/s in one step (study deck, 12.5 um, 3500 m/s, 11.26 us; docs/numerics.md).
+inline double limit_tension(double p, double sigma, double d) {
+  if (is_failed(d)) return p > 0.0 ? p : 0.0;
+  const double floor = -tensile_capacity(sigma, d);
+  return p > floor ? p : floor;
+}
+
 // True when the first principal stress `s1` (tension positive) breaks the cell.
 inline bool spall_fails(double s1, double sigma, double d) {
   return s1 > tensile_capacity(sigma, d);
