@@ -354,8 +354,10 @@ long lagrange_correct(const std::vector<Material>& materials, const Mesh& m, boo
           }
         }
       }
-      // (NaN is left to the end-of-step check, which names it as non-finite.)
-      if (VL <= 0.0) inverted = std::min(inverted, static_cast<long>(c));
+      // All-void cells are not checked: the time step does not look at them, so nothing bounds
+      // their closing, and they hold nothing a negative volume could corrupt. (NaN is left to
+      // the end-of-step check, which names it as non-finite.)
+      if (!cs.empty && VL <= 0.0) inverted = std::min(inverted, static_cast<long>(c));
       for (std::size_t k = 0; k < nmat; ++k) {
         MaterialState& ms = s.mat[k];
         if (ms.vf[c] <= 0.0) continue;

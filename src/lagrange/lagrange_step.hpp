@@ -47,9 +47,9 @@ void compute_work_fluxes(const Mesh& mesh, double dt, const std::vector<double>&
 // Corrector: final energies and densities; material fractions become relative to the Lagrangian
 // cell volume ws.vol_pre. Needs the face fluxes of (u^n + u^{n+1})/2 over dt.
 // Solids: their deviatoric work (lagrange/deviatoric.hpp) with the stress of the step's start.
-// Returns the first interior cell (m.cell index) whose Lagrangian volume, or a material's share
-// of it, is zero or negative (the cell turned inside out: a node outran the time step), else -1;
-// NaN is left to the end-of-step check, which names it as non-finite.
+// Returns the first interior cell (m.cell index) holding material whose Lagrangian volume, or a
+// material's share of it, is zero or negative (the cell turned inside out: a node outran the
+// time step), else -1; NaN is left to the end-of-step check, which names it as non-finite.
 [[nodiscard]] long lagrange_correct(const std::vector<Material>& materials, const Mesh& mesh,
                                     bool area_weighted, double dt, State& s, Workspace& ws);
 
