@@ -2,6 +2,7 @@
 // hand values: capacity = (1 - D) Sigma below D = 1/2, Sigma for failed cells.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <limits>
 
 #include "materials/damage/spall.hpp"
@@ -50,6 +51,10 @@ TEST(DamageSpall, PressureKeepsNoTensionBeyondTheCapacity) {
   const double none = std::numeric_limits<double>::infinity();
   EXPECT_DOUBLE_EQ(damage::limit_tension(-3.7e13, none, 0.0), -3.7e13);
   EXPECT_DOUBLE_EQ(damage::limit_tension(-3.7e13, none, 0.49), -3.7e13);
+  // A NaN pressure is not hidden behind the floor: the end-of-step check must see it.
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_TRUE(std::isnan(damage::limit_tension(nan, kSigma, 0.0)));
+  EXPECT_TRUE(std::isnan(damage::limit_tension(nan, kSigma, 1.0)));
 }
 
 }  // namespace

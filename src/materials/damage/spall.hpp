@@ -12,6 +12,8 @@
 // (25 um). Failed cells (D >= 1/2) carry no tension at all and keep the material's own value
 // here, so the criterion there is the one of an intact cell (it only re-sets D = 1).
 
+#include <algorithm>
+
 #include "state/state.hpp"
 
 namespace crater::damage {
@@ -29,10 +31,9 @@ inline double tensile_capacity(double sigma, double d) {
 // from using the EOS tension). Without it, steel that the remap had mixed back below D = 1/2 in
 // a cell stretched to 6 % of its density pulled with the EOS's -3.7e13 Pa on a light node, which
 // moved 1e6 m/s in one step (study deck, 12.5 um, 3500 m/s, 11.26 us; docs/numerics.md).
+// A NaN pressure stays NaN, as before the limit, for the end-of-step check to report.
 inline double limit_tension(double p, double sigma, double d) {
-  if (is_failed(d)) return p > 0.0 ? p : 0.0;
-  const double floor = -tensile_capacity(sigma, d);
-  return p > floor ? p : floor;
+  return std::max(p, is_failed(d) ? 0.0 : -tensile_capacity(sigma, d));
 }
 
 // True when the first principal stress `s1` (tension positive) breaks the cell.
