@@ -57,5 +57,20 @@ TEST(DamageSpall, PressureKeepsNoTensionBeyondTheCapacity) {
   EXPECT_TRUE(std::isnan(damage::limit_tension(nan, kSigma, 1.0)));
 }
 
+TEST(DamageSpall, MeanTensionBeyondTheCapacityBreaksTheCell) {
+  // Intact: 6 GPa; 30 % failed: 4.2 GPa. At the capacity exactly it holds (the criterion is
+  // "exceeds").
+  EXPECT_TRUE(damage::tension_breaks(-6.1e9, kSigma, 0.0));
+  EXPECT_FALSE(damage::tension_breaks(-6e9, kSigma, 0.0));
+  EXPECT_TRUE(damage::tension_breaks(-4.3e9, kSigma, 0.3));
+  EXPECT_FALSE(damage::tension_breaks(-4.1e9, kSigma, 0.3));
+  EXPECT_FALSE(damage::tension_breaks(5e9, kSigma, 0.0));
+  // A failed cell is not failed again; no criterion breaks nothing; NaN breaks nothing (the
+  // end-of-step check names it).
+  EXPECT_FALSE(damage::tension_breaks(-1e10, kSigma, 0.6));
+  EXPECT_FALSE(damage::tension_breaks(-3.7e13, std::numeric_limits<double>::infinity(), 0.0));
+  EXPECT_FALSE(damage::tension_breaks(std::numeric_limits<double>::quiet_NaN(), kSigma, 0.0));
+}
+
 }  // namespace
 }  // namespace crater

@@ -3,9 +3,10 @@
 // D = 1/2 in a cell at 6 % of its density carried the Mie-Grueneisen tension there, -3.7e13 Pa,
 // which threw a light node at 1.3e6 m/s in one step, turned its cells inside out, and the remap
 // turned that into a loss of 6 times the run's energy before the time step collapsed 3000 steps
-// later. Two guards, each checked here: the EOS pressure of a solid with a spall strength keeps
-// no tension beyond its capacity (damage::limit_tension), and a cell that turns inside out in
-// the Lagrange phase stops the run there, naming it.
+// later. Two guards, each checked here: a solid with a spall strength keeps no tension beyond its
+// capacity (the EOS update fails it, damage::tension_breaks, and the predictor holds its
+// pressure at the capacity, damage::limit_tension), and a cell that turns inside out in the
+// Lagrange phase stops the run there, naming it.
 #include <gtest/gtest.h>
 
 #include <string>
@@ -14,6 +15,7 @@
 #include "core/driver.hpp"
 #include "core/simulation.hpp"
 #include "lagrange/eos_update.hpp"
+#include "materials/eos/eos.hpp"
 #include "setup/deck.hpp"
 #include "test_io_problem.hpp"
 
@@ -57,23 +59,53 @@ shear_modulus = 80e9
 yield = 3e9
 )";
 
-TEST(StretchedSolid, EosPressureKeepsNoTensionBeyondTheSpallCapacity) {
+TEST(StretchedSolid, TensionBeyondTheSpallCapacityFailsTheCellAtTheEosUpdate) {
   const Problem p =
       parse_deck(stretched_steel_deck(std::string(kStrength) + "[materials.steel.damage]\n"
                                                                "spall_strength = 6e9\n"));
   Simulation sim(p);
-  const std::size_t c = p.mesh.cell(3, 1);
-  // Intact: -6 GPa, not -3.6e13 Pa.
-  EXPECT_DOUBLE_EQ(sim.state().mat[1].p[c], -6e9);
-  // 49 % failed, as the remap leaves a cell of half failed steel: -(1 - 0.49) 6 GPa; and the
-  // predictor's half-step pressure the same.
   State& s = sim.state();
-  s.mat[1].damage[c] = 0.49;
-  update_material_eos(p.materials, p.mesh, s);
-  EXPECT_DOUBLE_EQ(s.mat[1].p[c], -0.51 * 6e9);
+  const std::size_t c = p.mesh.cell(3, 1);
+  // The setup's EOS update: -3.6e13 Pa is beyond 6 GPa, so the cell fails there (damage 1) and
+  // carries no tension, whatever its deviator.
+  EXPECT_EQ(s.mat[1].damage[c], 1.0);
+  EXPECT_EQ(s.mat[1].p[c], 0.0);
+  // The predictor's half-step pressure commits nothing: intact, it is held at -6 GPa, not
+  // -3.6e13 Pa; 49 % failed, as the remap leaves a cell of half failed steel, at
+  // -(1 - 0.49) 6 GPa.
   std::vector<double> p_half(p.mesh.cell_count(), 0.0);
+  s.mat[1].damage[c] = 0.0;
+  material_pressure(p.materials[1], s.mat[1], s.mat[1].rho, s.mat[1].sie, p.mesh, p_half);
+  EXPECT_DOUBLE_EQ(p_half[c], -6e9);
+  s.mat[1].damage[c] = 0.49;
   material_pressure(p.materials[1], s.mat[1], s.mat[1].rho, s.mat[1].sie, p.mesh, p_half);
   EXPECT_DOUBLE_EQ(p_half[c], -0.51 * 6e9);
+  s.mat[1].sxx[c] = 1e8;  // the cavitation relaxes the deviator too
+  update_material_eos(p.materials, p.mesh, s);
+  EXPECT_EQ(s.mat[1].damage[c], 1.0);
+  EXPECT_EQ(s.mat[1].p[c], 0.0);
+  EXPECT_EQ(s.mat[1].sxx[c], 0.0);
+}
+
+TEST(StretchedSolid, TensionWithinTheCapacityStandsAndDoesNotFail) {
+  // p_EOS at rho = 7689 kg/m^3 (eta = -0.0183): about -3.0 GPa, within 6 GPa intact and within
+  // (1 - 0.49) 6 GPa = 3.06 GPa at D = 0.49.
+  const Problem p =
+      parse_deck(stretched_steel_deck(std::string(kStrength) + "[materials.steel.damage]\n"
+                                                               "spall_strength = 6e9\n"),
+                 {"objects.block.density=7689.0"});
+  Simulation sim(p);
+  State& s = sim.state();
+  const std::size_t c = p.mesh.cell(3, 1);
+  const double p_eos = eos::evaluate(p.materials[1].eos, 7689.0, 0.0).p;
+  ASSERT_LT(p_eos, -2.9e9);
+  ASSERT_GT(p_eos, -3.06e9);
+  EXPECT_EQ(s.mat[1].damage[c], 0.0);
+  EXPECT_DOUBLE_EQ(s.mat[1].p[c], p_eos);
+  s.mat[1].damage[c] = 0.49;
+  update_material_eos(p.materials, p.mesh, s);
+  EXPECT_EQ(s.mat[1].damage[c], 0.49);
+  EXPECT_DOUBLE_EQ(s.mat[1].p[c], p_eos);
 }
 
 TEST(StretchedSolid, WithoutSpallStrengthTheEosTensionStands) {

@@ -85,6 +85,22 @@ TEST(VolumeShare, ClosingCellFirstRelievesMaterialInTension) {
   EXPECT_NEAR(dv[0], -0.02, kTol);
 }
 
+// The study's sliver (25 um, free slip, 3500 m/s, 3.4 us): steel of fraction 1.8e-8 at half its
+// density, in a void cell, at -6 GPa with K = 8.4 MPa, where the linearised relief V_m |p| / K
+// is 700 times its volume. Scaled here: fraction 1e-3, p = -2, K = 0.01 (relief 0.2, 200 times
+// V_m). Closing by 0.01: the sliver takes half its volume, 5e-4, and the void the rest.
+TEST(VolumeShare, ClosingCellRelievesTensionByAtMostHalfTheMaterialsVolume) {
+  const Cell cell({1.0 - 1e-3, 1e-3}, {0.0, 0.01}, {0.0, -2.0});
+  const auto dv = cell.share(-0.01);
+  EXPECT_NEAR(dv[1], -5e-4, kTol);
+  EXPECT_NEAR(dv[0], -0.0095, kTol);
+  // A relief within the limit is the linearised one: K = 100 gives 2e-5.
+  const Cell stiff({1.0 - 1e-3, 1e-3}, {0.0, 100.0}, {0.0, -2.0});
+  const auto ds = stiff.share(-0.01);
+  EXPECT_NEAR(ds[1], -2e-5, kTol);
+  EXPECT_NEAR(ds[0], -0.01 + 2e-5, kTol);
+}
+
 TEST(VolumeShare, OpeningCellRelievesCompressionThenStretchesTensionAlongTheInterface) {
   // Material 1 compressed (p = 1, K = 100, V_m = 0.4: relieved by 0.004); material 2 in tension
   // (V_m = 0.4). Of the remaining 0.02, material 2 takes V_m x stretch; the void the rest.

@@ -69,6 +69,17 @@ void update_material_eos(const std::vector<Material>& materials, const Mesh& mes
           for (long c = 0; c < n; ++c) {
             if (ms.vf[c] <= 0.0) continue;
             const eos::Point pt = eos.eval(ms.rho[c], ms.sie[c]);
+            // A mean tension beyond the tensile capacity puts the first principal stress beyond
+            // it whatever the deviator (its largest principal value is never negative): the
+            // cell fails here, and the paper's cavitation relaxes its pressure and deviator to
+            // zero (as update_porous does). Leaving it to the stress update, which sees the
+            // pressure after the limit below, -capacity, let a cell with no deviator (hot steel
+            // above T_melt, Y = 0) sit at exactly the capacity and never fail: a steel sliver
+            // at half its density held -6 GPa (study deck, 25 um, free slip, 3500 m/s, 3.4 us).
+            if (damaged && damage::tension_breaks(pt.p, spall, ms.damage[c])) {
+              ms.damage[c] = 1.0;
+              ms.sxx[c] = ms.syy[c] = ms.sxy[c] = 0.0;
+            }
             // Failed material carries no tension (the paper's cavitation algorithm), intact
             // material none beyond its tensile capacity (damage/spall.hpp limit_tension).
             ms.p[c] = damaged ? damage::limit_tension(pt.p, spall, ms.damage[c]) : pt.p;

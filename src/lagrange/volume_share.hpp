@@ -92,9 +92,9 @@ inline void limit_compression(const CellShare& cs, const State& s, std::size_t c
 // materials' pressures p_of(m). Without void: by compressibility. With void:
 //  1. a material whose pressure works with the change (compressed as the cell opens, in tension
 //     as it closes) takes it first, up to the change that brings it to zero pressure (linearised:
-//     V_m |p_m| / K_m); so it does the p dV work its nodes receive. (Left to the void, that work
-//     came out of its internal energy at constant density: a sliver in tension next to closing
-//     void cooled into ever more tension until it failed.)
+//     V_m |p_m| / K_m, closing at most kMaxCompression V_m); so it does the p dV work its nodes
+//     receive. (Left to the void, that work came out of its internal energy at constant density: a
+//     sliver in tension next to closing void cooled into ever more tension until it failed.)
 //  2. of what is left of an opening, each material in tension (p < 0) takes its volume times
 //     `stretch`, the cell's relative volume change along the interface (in RZ the hoop part
 //     u dt / r, which no interface orientation can give to the void; 0 in XY), so a stretched
@@ -122,6 +122,11 @@ inline void share_volume(const CellShare& cs, const State& s, std::size_t c, std
       const double pm = p_of(m);
       if (pm * dV > 0.0) {
         dvm[m] = V * cs.phi[m] * cs.weight_sum * std::abs(pm);  // |relaxing volume change|
+        // Closing, no more than kMaxCompression of its volume (as limit_compression): where
+        // |p| approaches the modulus the linearisation has no meaning, and a steel sliver at half
+        // its density, c^2 = 2.1e3 m^2/s^2 at -6 GPa, asked for 700 times its volume and turned
+        // inside out (study deck, 25 um, free slip, 3500 m/s, 3.4 us).
+        if (dV < 0.0) dvm[m] = std::min(dvm[m], kMaxCompression * s.mat[m].vf[c] * V);
         want += dvm[m];
       }
     }

@@ -26,14 +26,21 @@ inline double tensile_capacity(double sigma, double d) {
 
 // The EOS pressure `p` a solid of spall strength `sigma` and damage `d` carries: a failed cell
 // none below zero (the paper's cavitation), an intact one none below -tensile_capacity (a mean
-// tension beyond it would make the first principal stress exceed it, so the stress update fails
-// the cell in the same step; the limit only stops the forces of that step, computed before it,
-// from using the EOS tension). Without it, steel that the remap had mixed back below D = 1/2 in
-// a cell stretched to 6 % of its density pulled with the EOS's -3.7e13 Pa on a light node, which
-// moved 1e6 m/s in one step (study deck, 12.5 um, 3500 m/s, 11.26 us; docs/numerics.md).
-// A NaN pressure stays NaN, as before the limit, for the end-of-step check to report.
+// tension beyond it breaks the cell, tension_breaks below: the end-of-step EOS update fails it
+// there, and the predictor's half-step pressure, which commits nothing, is held at the capacity).
+// Without it, steel that the remap had mixed back below D = 1/2 in a cell stretched to 6 % of its
+// density pulled with the EOS's -3.7e13 Pa on a light node, which moved 1e6 m/s in one step (study
+// deck, 12.5 um, 3500 m/s, 11.26 us; docs/numerics.md). A NaN pressure stays NaN, as before the
+// limit, for the end-of-step check to report.
 inline double limit_tension(double p, double sigma, double d) {
   return std::max(p, is_failed(d) ? 0.0 : -tensile_capacity(sigma, d));
+}
+
+// True when an intact cell's mean tension -p alone exceeds its capacity (then so does its first
+// principal stress, -p plus the deviator's largest principal value, which is never negative).
+// False for a failed cell and for a NaN pressure.
+inline bool tension_breaks(double p, double sigma, double d) {
+  return !is_failed(d) && -p > tensile_capacity(sigma, d);
 }
 
 // True when the first principal stress `s1` (tension positive) breaks the cell.
