@@ -38,8 +38,7 @@ namespace crater {
 
 void Simulation::throw_inverted_cell(std::size_t c, double dt) const {
   const Mesh& m = problem_.mesh;
-  const int i = static_cast<int>(c % static_cast<std::size_t>(m.sx)) - NG;
-  const int j = static_cast<int>(c / static_cast<std::size_t>(m.sx)) - NG;
+  const auto [i, j] = m.cell_ij(c);
   double speed = 0.0;  // the fastest of its nodes at the end of the step
   for (const std::size_t n :
        {m.node(i, j), m.node(i + 1, j), m.node(i, j + 1), m.node(i + 1, j + 1)})

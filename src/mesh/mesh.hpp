@@ -61,6 +61,15 @@ struct Mesh {
     return static_cast<std::size_t>(j + NG) * static_cast<std::size_t>(sx) +
            static_cast<std::size_t>(i + NG);
   }
+  struct CellIndex {
+    int i, j;
+  };
+  // The (i, j) of padded cell index c, the inverse of cell(i, j) (ghosts give i or j < 0 or
+  // >= nx, ny): for messages that name a cell found by a scan over the linear index.
+  [[nodiscard]] CellIndex cell_ij(std::size_t c) const {
+    const auto w = static_cast<std::size_t>(sx);
+    return {static_cast<int>(c % w) - NG, static_cast<int>(c / w) - NG};
+  }
   [[nodiscard]] std::size_t node(int i, int j) const {
     return static_cast<std::size_t>(j + NG) * static_cast<std::size_t>(sx + 1) +
            static_cast<std::size_t>(i + NG);
