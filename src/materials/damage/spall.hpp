@@ -36,16 +36,16 @@ inline double limit_tension(double p, double sigma, double d) {
   return std::max(p, is_failed(d) ? 0.0 : -tensile_capacity(sigma, d));
 }
 
+// True when the first principal stress `s1` (tension positive) breaks the cell.
+inline bool spall_fails(double s1, double sigma, double d) {
+  return s1 > tensile_capacity(sigma, d);
+}
+
 // True when an intact cell's mean tension -p alone exceeds its capacity (then so does its first
 // principal stress, -p plus the deviator's largest principal value, which is never negative).
 // False for a failed cell and for a NaN pressure.
 inline bool tension_breaks(double p, double sigma, double d) {
-  return !is_failed(d) && -p > tensile_capacity(sigma, d);
-}
-
-// True when the first principal stress `s1` (tension positive) breaks the cell.
-inline bool spall_fails(double s1, double sigma, double d) {
-  return s1 > tensile_capacity(sigma, d);
+  return !is_failed(d) && spall_fails(-p, sigma, d);
 }
 
 }  // namespace crater::damage
