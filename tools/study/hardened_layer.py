@@ -10,7 +10,8 @@ drops below 1/2, and the layer is the stretch inward from there over which the p
 equivalent plastic strain stays at or above the threshold. Samples take the value of the cell
 they fall in, so a thickness is good to about a cell's diagonal.
 
-    /usr/bin/python3 tools/study/hardened_layer.py RUN_DIR [--strain 0.1] [--snapshot PATH]
+    /usr/bin/python3 tools/study/hardened_layer.py RUN_DIR [RUN_DIR ...] [--strain 0.1]
+        [--snapshot PATH] [--figure PNG]
 """
 import argparse
 import glob
@@ -22,8 +23,12 @@ import tomllib
 
 import numpy as np
 import h5py
+import matplotlib
 
-import figures
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+
+import figures  # noqa: E402
 
 
 def projectile_materials(run_dir):
@@ -117,6 +122,7 @@ def measure(path, materials, threshold=0.1, angles=19, max_angle=90.0):
     vol = np.outer(np.diff(z), 2.0 * math.pi * rc * np.diff(r)) * vf
     hardened = vol[strain >= threshold].sum() / vol.sum()
     return {
+        "fields": (r, z, vf, strain),
         "snapshot": path, "time_s": time, "threshold": threshold, "cell_m": float(h),
         "centroid_z_m": z0, "rows": rows,
         "nose_thickness_m": rows[0][2] if rows[0][0] == 0.0 else math.nan,
@@ -127,37 +133,79 @@ def measure(path, materials, threshold=0.1, angles=19, max_angle=90.0):
     }
 
 
+def draw(results, labels, threshold, path):
+    """One panel per run: the projectile's plastic strain (where its volume fraction is at
+    least 1/2), the threshold's contour, and each ray's layer as a segment."""
+    fig, axes = plt.subplots(1, len(results), figsize=(3.2 * len(results), 3.6), squeeze=False)
+    for ax, result, label in zip(axes[0], results, labels):
+        r, z, vf, strain = result["fields"]
+        shown = np.ma.masked_where(vf < 0.5, strain)
+        jj, ii = np.nonzero(vf >= 0.5)
+        mesh = ax.pcolormesh(r * 1e3, z * 1e3, shown, cmap="viridis", vmin=0.0,
+                             vmax=max(3.0 * threshold, 1e-12), shading="flat")
+        rc, zc = 0.5 * (r[1:] + r[:-1]), 0.5 * (z[1:] + z[:-1])
+        ax.contour(rc * 1e3, zc * 1e3, np.where(vf >= 0.5, strain, 0.0), levels=[threshold],
+                   colors="w", linewidths=0.8)
+        z0 = result["centroid_z_m"]
+        for theta, surface, thickness, _ in result["rows"]:
+            t = math.radians(theta)
+            s = np.array([surface - thickness, surface])
+            ax.plot(s * math.sin(t) * 1e3, (z0 - s * math.cos(t)) * 1e3, "r-", lw=1.2)
+        ax.set_xlim(0.0, (r[ii.max() + 1] + 0.05e-3) * 1e3)
+        ax.set_ylim((z[jj.min()] - 0.05e-3) * 1e3, (z[jj.max() + 1] + 0.05e-3) * 1e3)
+        ax.set_aspect("equal")
+        ax.set_xlabel("r (mm)")
+        ax.set_title(f"{label}\nt = {result['time_s'] * 1e6:.2f} us, nose "
+                     f"{result['nose_thickness_m'] * 1e6:.0f} um", fontsize=8)
+    axes[0][0].set_ylabel("z (mm)")
+    fig.colorbar(mesh, ax=axes[0].tolist(), label="plastic strain", shrink=0.8)
+    fig.savefig(path, dpi=150)
+    plt.close(fig)
+
+
 def main(argv=None):
     p = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    p.add_argument("run", help="a run directory (deck.resolved.toml, snapshots/)")
-    p.add_argument("--snapshot", help="this snapshot instead of the run's last")
+    p.add_argument("runs", nargs="+", help="run directories (deck.resolved.toml, snapshots/)")
+    p.add_argument("--snapshot", help="this snapshot instead of the run's last (one run only)")
     p.add_argument("--strain", type=float, default=0.1, help="strain threshold (default 0.1)")
     p.add_argument("--angles", type=int, default=19, help="rays over 0-90 deg (default 19)")
-    p.add_argument("--json", action="store_true", help="print the result as JSON")
+    p.add_argument("--figure", help="draw the strain maps, one panel per run, to this PNG")
+    p.add_argument("--json", action="store_true", help="print the results as JSON")
     a = p.parse_args(argv)
     if not a.strain > 0 or a.angles < 1:
         print(f"hardened_layer.py: --strain {a.strain} must be > 0 and --angles {a.angles} "
               ">= 1", file=sys.stderr)
         return 2
+    if a.snapshot and len(a.runs) > 1:
+        print("hardened_layer.py: --snapshot takes one run directory", file=sys.stderr)
+        return 2
+    results = []
     try:
-        path = a.snapshot or last_snapshot(a.run)
-        result = measure(path, projectile_materials(a.run), a.strain, a.angles)
+        for run in a.runs:
+            path = a.snapshot or last_snapshot(run)
+            results.append(measure(path, projectile_materials(run), a.strain, a.angles))
     except (OSError, ValueError, KeyError) as e:
         print(f"hardened_layer.py: {e}", file=sys.stderr)
         return 1
+    if a.figure:
+        draw(results, [os.path.basename(os.path.normpath(run)) for run in a.runs], a.strain,
+             a.figure)
     if a.json:
-        print(json.dumps(result, indent=1))
+        print(json.dumps([{k: v for k, v in res.items() if k != "fields"} for res in results],
+                         indent=1))
         return 0
     um = 1e6
-    print(f"{result['snapshot']}: t = {result['time_s'] * 1e6:.3f} us, cells "
-          f"{result['cell_m'] * um:.2f} um, strain >= {a.strain:g}")
-    print("theta_deg,surface_um,layer_um,surface_strain")
-    for theta, surface, thickness, eps in result["rows"]:
-        print(f"{theta:.1f},{surface * um:.1f},{thickness * um:.1f},{eps:.3f}")
-    print(f"nose {result['nose_thickness_m'] * um:.1f} um, median "
-          f"{result['median_thickness_m'] * um:.1f} um, max {result['max_thickness_m'] * um:.1f}"
-          f" um; hardened volume share {result['hardened_volume_fraction']:.3f}; peak strain "
-          f"{result['max_plastic_strain']:.3f}")
+    for result in results:
+        print(f"{result['snapshot']}: t = {result['time_s'] * 1e6:.3f} us, cells "
+              f"{result['cell_m'] * um:.2f} um, strain >= {a.strain:g}")
+        print("theta_deg,surface_um,layer_um,surface_strain")
+        for theta, surface, thickness, eps in result["rows"]:
+            print(f"{theta:.1f},{surface * um:.1f},{thickness * um:.1f},{eps:.3f}")
+        print(f"nose {result['nose_thickness_m'] * um:.1f} um, median "
+              f"{result['median_thickness_m'] * um:.1f} um, max "
+              f"{result['max_thickness_m'] * um:.1f} um; hardened volume share "
+              f"{result['hardened_volume_fraction']:.3f}; peak strain "
+              f"{result['max_plastic_strain']:.3f}")
     return 0
 
 

@@ -70,6 +70,18 @@ class HardenedLayer(unittest.TestCase):
                 self.assertEqual(hardened_layer.main([str(run), "--strain", "0.5"]), 0)
             self.assertIn("nose 0.0 um, median 0.0 um, max 0.0 um", out.getvalue())
 
+    def test_draws_one_panel_per_run(self):
+        with tempfile.TemporaryDirectory() as tmp:
+            runs = [pathlib.Path(tmp) / name for name in ("a", "b")]
+            for run in runs:
+                write_run(run)
+            png = pathlib.Path(tmp) / "layer.png"
+            with contextlib.redirect_stdout(io.StringIO()) as out:
+                self.assertEqual(hardened_layer.main([str(r) for r in runs] + [
+                    "--figure", str(png), "--json"]), 0)
+            self.assertGreater(png.stat().st_size, 10000)
+            self.assertEqual(out.getvalue().count('"nose_thickness_m"'), 2)
+
     def test_missing_fields_are_an_error(self):
         with tempfile.TemporaryDirectory() as tmp:
             run = pathlib.Path(tmp) / "run"
@@ -81,6 +93,9 @@ class HardenedLayer(unittest.TestCase):
             with contextlib.redirect_stderr(err):
                 self.assertEqual(hardened_layer.main([str(run), "--strain", "-1"]), 2)
             self.assertIn("--strain -1.0 must be > 0", err.getvalue())
+            with contextlib.redirect_stderr(err):
+                self.assertEqual(hardened_layer.main([str(run), str(run), "--snapshot", "x"]), 2)
+            self.assertIn("--snapshot takes one run directory", err.getvalue())
 
 
 if __name__ == "__main__":
