@@ -170,8 +170,17 @@ def main(argv=None):
     p.add_argument("--strain", type=float, default=0.1, help="strain threshold (default 0.1)")
     p.add_argument("--angles", type=int, default=19, help="rays over 0-90 deg (default 19)")
     p.add_argument("--figure", help="draw the strain maps, one panel per run, to this PNG")
+    p.add_argument("--labels", help="comma-separated panel titles (default: the run directories' "
+                   "names)")
     p.add_argument("--json", action="store_true", help="print the results as JSON")
     a = p.parse_args(argv)
+    labels = [os.path.basename(os.path.normpath(run)) for run in a.runs]
+    if a.labels is not None:
+        labels = a.labels.split(",")
+        if len(labels) != len(a.runs):
+            print(f"hardened_layer.py: --labels has {len(labels)} titles for {len(a.runs)} runs",
+                  file=sys.stderr)
+            return 2
     if not a.strain > 0 or a.angles < 1:
         print(f"hardened_layer.py: --strain {a.strain} must be > 0 and --angles {a.angles} "
               ">= 1", file=sys.stderr)
@@ -188,8 +197,7 @@ def main(argv=None):
         print(f"hardened_layer.py: {e}", file=sys.stderr)
         return 1
     if a.figure:
-        draw(results, [os.path.basename(os.path.normpath(run)) for run in a.runs], a.strain,
-             a.figure)
+        draw(results, labels, a.strain, a.figure)
     if a.json:
         print(json.dumps([{k: v for k, v in res.items() if k != "fields"} for res in results],
                          indent=1))

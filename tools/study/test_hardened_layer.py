@@ -78,7 +78,7 @@ class HardenedLayer(unittest.TestCase):
             png = pathlib.Path(tmp) / "layer.png"
             with contextlib.redirect_stdout(io.StringIO()) as out:
                 self.assertEqual(hardened_layer.main([str(r) for r in runs] + [
-                    "--figure", str(png), "--json"]), 0)
+                    "--figure", str(png), "--labels", "one,two", "--json"]), 0)
             self.assertGreater(png.stat().st_size, 10000)
             self.assertEqual(out.getvalue().count('"nose_thickness_m"'), 2)
 
@@ -96,6 +96,9 @@ class HardenedLayer(unittest.TestCase):
             with contextlib.redirect_stderr(err):
                 self.assertEqual(hardened_layer.main([str(run), str(run), "--snapshot", "x"]), 2)
             self.assertIn("--snapshot takes one run directory", err.getvalue())
+            with contextlib.redirect_stderr(err):
+                self.assertEqual(hardened_layer.main([str(run), "--labels", "a,b"]), 2)
+            self.assertIn("--labels has 2 titles for 1 runs", err.getvalue())
 
 
 if __name__ == "__main__":
