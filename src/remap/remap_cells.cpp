@@ -132,6 +132,7 @@ void remap_cells(Direction dir, bool last, const Problem& pb, State& s, Workspac
   const bool is_x = dir == Direction::x;
   const int di = is_x ? 1 : 0, dj = is_x ? 0 : 1;
   const std::vector<double>& flux = is_x ? ws.vol_flux_x : ws.vol_flux_y;
+  const bool limited_solid_state = pb.numerics.solid_state_remap == SolidStateRemap::limited;
 
   // Ghosts of the state this sweep reads.
   for (std::size_t k = 0; k < nmat; ++k) {
@@ -194,23 +195,32 @@ void remap_cells(Direction dir, bool last, const Problem& pb, State& s, Workspac
               limited_correction(ms.rho[U], ms.rho[D], ms.rho[W], std::min(std::abs(fv) / vD, 1.0));
         }
         const double fm = fv * rho;
-        if (smooth) {
-          const double mD = vD * ms.rho[D];
-          sie +=
-              limited_correction(ms.sie[U], ms.sie[D], ms.sie[W], std::min(std::abs(fm) / mD, 1.0));
-        }
+        // The Courant number of the mass flux in the donor, for the specific quantities.
+        const double sigma_m = smooth ? std::min(std::abs(fm) / (vD * ms.rho[D]), 1.0) : 1.0;
+        if (smooth) sie += limited_correction(ms.sie[U], ms.sie[D], ms.sie[W], sigma_m);
         ws.mat[k].f_mass[f] = fm;
         ws.mat[k].f_energy[f] = fm * sie;
         if (ms.has_strength()) {
-          // Stress, plastic strain, damage and the porous rho_i move with their material's mass
-          // (donor values).
+          // Stress, plastic strain, damage and the porous rho_i move with their material's mass,
+          // per unit mass like sie. The plastic strain and rho_i, the state's memory, take sie's
+          // limited correction too (DESIGN.md §3): as donor values a transport over L smears
+          // them over about sqrt(h L), a projectile's radius at 12.5 um (docs/numerics.md,
+          // "Remap phase"). The deviator and damage stay donor values: a cell's deviator is
+          // then a mass average of deviators inside their yield surfaces (a correction per
+          // component is not), and a sharper damage front splits the spall plate's failed
+          // layer in two (the mass average of partly failed cells, docs/numerics.md).
+          // numerics.solid_state_remap = "donor" keeps all six as donor values.
+          const bool second = smooth && limited_solid_state;
+          auto value = [&](const std::vector<double>& a) {
+            return second ? a[D] + limited_correction(a[U], a[D], a[W], sigma_m) : a[D];
+          };
           auto& w = ws.mat[k];
           w.f_sxx[f] = fm * ms.sxx[D];
           w.f_syy[f] = fm * ms.syy[D];
           w.f_sxy[f] = fm * ms.sxy[D];
-          w.f_eps[f] = fm * ms.eps_p[D];
+          w.f_eps[f] = fm * value(ms.eps_p);
           w.f_dmg[f] = fm * ms.damage[D];
-          w.f_rhoi[f] = fm * ms.rho_i[D];
+          w.f_rhoi[f] = fm * value(ms.rho_i);
         }
       };
       // A pure donor (most faces) gives the whole flux to its material: fraction 1, so fv = F

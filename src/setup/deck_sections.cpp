@@ -210,6 +210,12 @@ void read_numerics(TableReader r, Numerics& n) {
   n.mixed_strain = mixed == "compliance" ? MixedStrain::compliance
                    : mixed == "laminate" ? MixedStrain::laminate
                                          : MixedStrain::equal;
+  n.solid_state_remap =
+      r.string("solid_state_remap",
+               n.solid_state_remap == SolidStateRemap::donor ? "donor" : "limited",
+               {"limited", "donor"}) == "donor"
+          ? SolidStateRemap::donor
+          : SolidStateRemap::limited;
   n.pressure_relaxation = r.boolean("pressure_relaxation", n.pressure_relaxation);
   n.crack_opening = r.boolean("crack_opening", n.crack_opening);
   n.kinetic_energy_fix = r.boolean("kinetic_energy_fix", n.kinetic_energy_fix);

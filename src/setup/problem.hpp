@@ -65,6 +65,7 @@ struct TimeControls {
 enum class ExpansionLimiter { monotonic, oscillation };
 // How the solids of a mixed cell share its deviatoric strain rate (lagrange/strain_partition.hpp).
 enum class MixedStrain { equal, compliance, laminate };
+enum class SolidStateRemap { limited, donor };
 
 struct Numerics {
   double q_quadratic = 2.0;  // coefficient of rho (L div u)^2
@@ -89,6 +90,10 @@ struct Numerics {
   // Fluids and intact solids are never dust. 0 = off.
   double rho_min_fraction = 1e-3;
   MixedStrain mixed_strain = MixedStrain::equal;
+  // How the remap moves a solid's plastic strain and rho_i: with the limited (van Leer)
+  // correction that the specific energy gets, or as donor values (first order, crater before
+  // session 19). The deviator and damage are donor values either way (remap/remap_cells.cpp).
+  SolidStateRemap solid_state_remap = SolidStateRemap::limited;
   bool pressure_relaxation = true;  // relax mixed-cell pressures toward equilibrium
   // Failed solids stretched below their zero-pressure density open into void (cracks,
   // lagrange/crack_opening.hpp) instead of stretching as a continuum.
