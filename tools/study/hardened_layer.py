@@ -144,8 +144,10 @@ def draw(results, labels, threshold, path):
         mesh = ax.pcolormesh(r * 1e3, z * 1e3, shown, cmap="viridis", vmin=0.0,
                              vmax=max(3.0 * threshold, 1e-12), shading="flat")
         rc, zc = 0.5 * (r[1:] + r[:-1]), 0.5 * (z[1:] + z[:-1])
-        ax.contour(rc * 1e3, zc * 1e3, np.where(vf >= 0.5, strain, 0.0), levels=[threshold],
-                   colors="w", linewidths=0.8)
+        inside = np.where(vf >= 0.5, strain, 0.0)
+        if inside.max() >= threshold:  # no contour to draw where nothing reaches it
+            ax.contour(rc * 1e3, zc * 1e3, inside, levels=[threshold], colors="w",
+                       linewidths=0.8)
         z0 = result["centroid_z_m"]
         for theta, surface, thickness, _ in result["rows"]:
             t = math.radians(theta)
