@@ -7,7 +7,7 @@
 // deviator) stay donor values in both (remap/remap_cells.cpp says why). A first-order upwind
 // scheme spreads a front over about sqrt(h L (1 - sigma)) after a transport over L (sigma the
 // Courant number, 0.09 here): 8 cells of standard deviation at 200 cells, which is what the
-// donor values do and the limited ones must not.
+// donor values do (the damage front shows it) and the limited plastic strain must not.
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 

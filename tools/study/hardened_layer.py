@@ -72,11 +72,16 @@ def read(path, materials):
     return r, z, vf, strain, mass, time
 
 
+def cell_volumes(r, z):
+    """(nz, nr) RZ cell volumes 2 pi r_c dr dz."""
+    rc = 0.5 * (r[1:] + r[:-1])
+    return np.outer(np.diff(z), 2.0 * math.pi * rc * np.diff(r))
+
+
 def centroid_z(r, z, mass):
-    """The axial mass centroid of the projectile (RZ cell volumes 2 pi r_c dr dz)."""
-    rc, zc = 0.5 * (r[1:] + r[:-1]), 0.5 * (z[1:] + z[:-1])
-    vol = np.outer(np.diff(z), 2.0 * math.pi * rc * np.diff(r))
-    m = mass * vol
+    """The axial mass centroid of the projectile."""
+    zc = 0.5 * (z[1:] + z[:-1])
+    m = mass * cell_volumes(r, z)
     if m.sum() <= 0:
         raise ValueError("no projectile mass in the snapshot")
     return float((m.sum(axis=1) * zc).sum() / m.sum())
@@ -98,10 +103,12 @@ def ray(r, z, vf, strain, z0, theta, threshold, ds, length):
         return None
     outside = np.nonzero(~inside)[0]
     last = (outside[0] if outside.size else s.size) - 1
+    surface = s[last] + 0.5 * ds
     k = last
     while k >= 0 and eps[k] >= threshold:
         k -= 1
-    return s[last] + 0.5 * ds, s[last] - s[k] if k >= 0 else s[last] + 0.5 * ds, eps[last]
+    thickness = s[last] - s[k] if k >= 0 else surface  # hardened all the way to the centroid
+    return surface, thickness, eps[last]
 
 
 def measure(path, materials, threshold=0.1, angles=19, max_angle=90.0):
@@ -109,7 +116,12 @@ def measure(path, materials, threshold=0.1, angles=19, max_angle=90.0):
     r, z, vf, strain, mass, time = read(path, materials)
     z0 = centroid_z(r, z, mass)
     h = min(np.diff(r).min(), np.diff(z).min())
-    length = 4.0 * (r[-1] - r[0] + z[-1] - z[0])
+    # Rays need reach only past the body: its farthest node from the centroid, and a cell more.
+    jj, ii = np.nonzero(vf >= 0.5)
+    if ii.size == 0:
+        raise ValueError(f"{path}: no cell is at least half projectile")
+    length = math.hypot(r[ii.max() + 1], max(abs(z[jj.min()] - z0), abs(z[jj.max() + 1] - z0)))
+    length += 2.0 * h
     rows = []
     for theta in np.linspace(0.0, max_angle, angles):
         got = ray(r, z, vf, strain, z0, math.radians(theta), threshold, 0.25 * h, length)
@@ -118,8 +130,7 @@ def measure(path, materials, threshold=0.1, angles=19, max_angle=90.0):
     if not rows:
         raise ValueError(f"{path}: the projectile's centroid is not inside the body")
     thickness = np.array([row[2] for row in rows])
-    rc = 0.5 * (r[1:] + r[:-1])
-    vol = np.outer(np.diff(z), 2.0 * math.pi * rc * np.diff(r)) * vf
+    vol = cell_volumes(r, z) * vf
     hardened = vol[strain >= threshold].sum() / vol.sum()
     return {
         "fields": (r, z, vf, strain),
