@@ -6,7 +6,7 @@
 R_t the target's resistance (strength term), k = C rho_t / 2 the inertial coefficient. The mass
 m and d_p are the run's (summary.json: projectile_mass_kg, projectile_diameter_m); v(t) is the
 projectile's mass-averaged velocity (history.csv: projectile_velocity_z). Comparing the fit at
-two cell sizes shows how the mesh changes the drag (docs/study.md, session 8).
+two cell sizes shows how the mesh changes the drag (docs/study_history.md, session 8).
 
     /usr/bin/python3 tools/study/drag_fit.py RUN_DIR [RUN_DIR ...] [--t0 0.3e-6] [--v-min 200]
 """
