@@ -1,8 +1,8 @@
-# Assembles figure 9 at 12.5 um with absorbing sides: the eps_g = 10 % runs are figure 8's JC runs at
-# P_l = 140 and 150 MPa (../fig8_12.5um_absorbing, sessions 15-18), the eps_g = 50 % ones session 20's
-# sweep, run with the binary of c3e750f (the solver of figure 8's session 19 runs, before the
-# second-order remap). The out/ sweep it reads is not in git; kept as the record of how this
-# directory was made. Redraw: /usr/bin/python3 tools/study/figures.py docs/figures/data/fig9_12.5um_absorbing
+# Assembles figure 9 at 12.5 um with absorbing sides (JC, Yg1, 15 us): eps_g = 10 % at P_l = 150 MPa
+# and eps_g = 50 % at P_l = 150 and 140 MPa, the paper's three curves, every run with the binary of
+# c3e750f (the solver of figure 8's session 19 runs, before the second-order remap; session 20).
+# The out/ sweeps it reads are not in git; kept as the record of how this directory was made.
+# Redraw: /usr/bin/python3 tools/study/figures.py docs/figures/data/fig9_12.5um_absorbing
 import csv, os
 root = '/work/main'
 here = os.path.join(root, 'docs/figures/data/fig9_12.5um_absorbing')
@@ -12,33 +12,28 @@ SPEED, STEEL, TARGET = 'objects.projectile.speed', 'objects.projectile.material'
 EPS, PL = 'materials.edm3_yg1.porosity.eps_g', 'materials.edm3_yg1.porosity.P_l'
 KEYS = ['run', SPEED, STEEL, TARGET, EPS, PL, 'status', 'reason']
 rows, fields = [], None
-fig8 = os.path.join(root, 'docs/figures/data/fig8_12.5um_absorbing/fig8_crater_pl')
-for r in csv.DictReader(open(os.path.join(fig8, 'results.csv'))):
-    if r[STEEL] != 'steel_52100_jc' or r[PL] not in ('140e6', '150e6') or r['status'] != 'completed':
+# (sweep directory under out/, its eps_g, the name of its copy of sweep.toml here)
+SWEEPS = [('out/s20/fig8_jc2685_c3e750f', '0.1', 'sweep_eps10_2685.toml'),
+          ('out/s20/fig8_jc_c3e750f', '0.1', 'sweep_eps10.toml'),
+          ('out/fig9_12.5um_absorbing_s20', '0.5', 'sweep_eps50.toml')]
+for sub, eps, toml in SWEEPS:
+    sweep = os.path.join(root, sub)
+    if not os.path.exists(os.path.join(sweep, 'results.csv')):
         continue
-    fields = fields or [k for k in r if k not in KEYS]
-    row = {k: r.get(k, '') for k in KEYS}
-    row[EPS] = '0.1'
-    row.update({k: r[k] for k in fields})
-    rows.append(row)
-    s = os.path.join(fig8, r['run'] + '_summary.json')
-    if os.path.exists(s):
-        open(os.path.join(dst, r['run'] + '_summary.json'), 'w').write(open(s).read())
-sweep = os.path.join(root, 'out/fig9_12.5um_absorbing_s20')
-if os.path.exists(os.path.join(sweep, 'results.csv')):
-    open(os.path.join(here, 'sweep_s20.toml'), 'w').write(open(os.path.join(sweep, 'sweep.toml')).read())
+    open(os.path.join(here, toml), 'w').write(open(os.path.join(sweep, 'sweep.toml')).read())
     for r in csv.DictReader(open(os.path.join(sweep, 'results.csv'))):
         if r['status'] != 'completed':
             continue
-        name = 's20_' + r['run']
-        row = {'run': name, SPEED: r[SPEED], STEEL: 'steel_52100_jc', TARGET: 'edm3_yg1', EPS: '0.5',
+        fields = fields or [k for k in r if k not in KEYS and k != SPEED and k != PL]
+        name = f"eps{eps}_{r['run']}"
+        row = {'run': name, SPEED: r[SPEED], STEEL: 'steel_52100_jc', TARGET: 'edm3_yg1', EPS: eps,
                PL: r[PL], 'status': 'completed', 'reason': ''}
         row.update({k: r.get(k, '') for k in fields})
         rows.append(row)
         s = os.path.join(sweep, 'runs', r['run'], 'summary.json')
         if os.path.exists(s):
             open(os.path.join(dst, name + '_summary.json'), 'w').write(open(s).read())
-rows.sort(key=lambda r: (r[EPS], r[PL], float(r[SPEED])))
+rows.sort(key=lambda r: (r[EPS], -float(r[PL]), float(r[SPEED])))
 with open(os.path.join(dst, 'results.csv'), 'w', newline='') as f:
     w = csv.DictWriter(f, KEYS + fields)
     w.writeheader()
