@@ -8,9 +8,12 @@
 #include <cctype>
 #include <cmath>
 #include <cstdint>
+#include <initializer_list>
 #include <limits>
 #include <optional>
+#include <string_view>
 #include <tuple>
+#include <utility>
 
 namespace crater::setup {
 
@@ -136,6 +139,23 @@ std::optional<AxisSpec> read_axis(TableReader& mesh, std::string_view key,
   return s;
 }
 
+// An enumerated key read into its value: the deck's names in the order an error lists them, the
+// current value's name as the default.
+template <class E>
+E read_choice(TableReader& r, std::string_view key, E current,
+              std::initializer_list<std::pair<const char*, E>> names) {
+  std::vector<std::string> allowed;
+  std::string now;
+  for (const auto& [name, value] : names) {
+    allowed.emplace_back(name);
+    if (value == current) now = name;
+  }
+  const std::string got = r.string(key, now, allowed);
+  for (const auto& [name, value] : names)
+    if (got == name) return value;
+  return current;  // r.string has reported any other name
+}
+
 }  // namespace
 
 void read_mesh(TableReader r, Problem& p, std::size_t max_cells) {
@@ -190,46 +210,34 @@ void read_numerics(TableReader r, Numerics& n) {
   n.q_quadratic = r.number("q_quadratic", n.q_quadratic, Range::closed(0.0, 10.0));
   n.q_linear = r.number("q_linear", n.q_linear, Range::closed(0.0, 10.0));
   n.q_expansion = r.number("q_expansion", n.q_expansion, Range::closed(0.0, 5.0));
-  const std::string exp_limiter =
-      r.string("q_expansion_limiter",
-               n.q_expansion_limiter == ExpansionLimiter::oscillation ? "oscillation" : "monotonic",
-               {"monotonic", "oscillation"});
-  n.q_expansion_limiter =
-      exp_limiter == "oscillation" ? ExpansionLimiter::oscillation : ExpansionLimiter::monotonic;
+  n.q_expansion_limiter = read_choice(
+      r, "q_expansion_limiter", n.q_expansion_limiter,
+      {{"monotonic", ExpansionLimiter::monotonic}, {"oscillation", ExpansionLimiter::oscillation}});
   n.q_expansion_interface =
       r.number("q_expansion_interface", n.q_expansion_interface, Range::closed(0.0, 5.0));
   n.q_expansion_interface_cells = static_cast<int>(
       r.integer("q_expansion_interface_cells", n.q_expansion_interface_cells, 1, 8));
   n.vf_min = r.number("vf_min", n.vf_min, Range::closed(0.0, 0.1));
   n.rho_min_fraction = r.number("rho_min_fraction", n.rho_min_fraction, Range::closed(0.0, 0.1));
-  const char* mixed_now = n.mixed_strain == MixedStrain::compliance ? "compliance"
-                          : n.mixed_strain == MixedStrain::laminate ? "laminate"
-                                                                    : "equal";
-  const std::string mixed =
-      r.string("mixed_strain", mixed_now, {"equal", "compliance", "laminate"});
-  n.mixed_strain = mixed == "compliance" ? MixedStrain::compliance
-                   : mixed == "laminate" ? MixedStrain::laminate
-                                         : MixedStrain::equal;
+  n.mixed_strain = read_choice(r, "mixed_strain", n.mixed_strain,
+                               {{"equal", MixedStrain::equal},
+                                {"compliance", MixedStrain::compliance},
+                                {"laminate", MixedStrain::laminate}});
   n.solid_state_remap =
-      r.string("solid_state_remap",
-               n.solid_state_remap == SolidStateRemap::donor ? "donor" : "limited",
-               {"limited", "donor"}) == "donor"
-          ? SolidStateRemap::donor
-          : SolidStateRemap::limited;
+      read_choice(r, "solid_state_remap", n.solid_state_remap,
+                  {{"limited", SolidStateRemap::limited}, {"donor", SolidStateRemap::donor}});
   n.pressure_relaxation = r.boolean("pressure_relaxation", n.pressure_relaxation);
   n.crack_opening = r.boolean("crack_opening", n.crack_opening);
   n.kinetic_energy_fix = r.boolean("kinetic_energy_fix", n.kinetic_energy_fix);
   n.projectile_slip = r.boolean("projectile_slip", n.projectile_slip);
   n.free_slip =
-      r.string("slip_acceleration", n.free_slip ? "free" : "shared", {"shared", "free"}) == "free";
+      read_choice(r, "slip_acceleration", n.free_slip, {{"shared", false}, {"free", true}});
   n.slip_friction = r.number("slip_friction", n.slip_friction, Range::closed(0.0, 2.0));
-  const std::string method =
-      r.string("interface", n.interface == InterfaceMethod::elvira ? "elvira" : "youngs",
-               {"elvira", "youngs"});
-  n.interface = method == "youngs" ? InterfaceMethod::youngs : InterfaceMethod::elvira;
-  const std::string forces = r.string("rz_forces", n.rz_area_weighted ? "area_weighted" : "volume",
-                                      {"area_weighted", "volume"});
-  n.rz_area_weighted = forces == "area_weighted";
+  n.interface =
+      read_choice(r, "interface", n.interface,
+                  {{"elvira", InterfaceMethod::elvira}, {"youngs", InterfaceMethod::youngs}});
+  n.rz_area_weighted =
+      read_choice(r, "rz_forces", n.rz_area_weighted, {{"area_weighted", true}, {"volume", false}});
   n.heat_linear = r.number("heat_linear", n.heat_linear, Range::closed(0.0, 2.0));
   n.heat_quadratic = r.number("heat_quadratic", n.heat_quadratic, Range::closed(0.0, 2.0));
   r.finish();
