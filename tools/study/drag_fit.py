@@ -20,11 +20,17 @@ import sys
 import numpy as np
 
 
-def load(run_dir):
+def read_run(run_dir):
+    """A run directory's summary.json (a dict) and history.csv (a list of row dicts)."""
     run = pathlib.Path(run_dir)
     summary = json.loads((run / "summary.json").read_text())
     with open(run / "history.csv", newline="") as f:
         rows = list(csv.DictReader(f))
+    return summary, rows
+
+
+def load(run_dir):
+    summary, rows = read_run(run_dir)
     t = np.array([float(r["time"]) for r in rows])
     v = np.array([-float(r["projectile_velocity_z"]) for r in rows])
     return summary, t, v

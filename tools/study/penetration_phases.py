@@ -16,21 +16,19 @@ Prints CSV: run, v_at_<d>dp (m/s; empty where the tip never got that deep) and
 sigma_at_<v>_GPa (empty where the run never slowed to that velocity).
 """
 import argparse
-import csv
-import json
 import math
 import pathlib
 import sys
 
 import numpy as np
 
+sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
+from drag_fit import read_run  # noqa: E402  (the same run reader)
+
 
 def load(run_dir):
     """(mass kg, diameter m, t, depth = -tip_z, v = -velocity_z) of a run directory."""
-    run = pathlib.Path(run_dir)
-    summary = json.loads((run / "summary.json").read_text())
-    with open(run / "history.csv", newline="") as f:
-        rows = list(csv.DictReader(f))
+    summary, rows = read_run(run_dir)
     t = np.array([float(r["time"]) for r in rows])
     depth = np.array([-float(r["projectile_tip_z"]) for r in rows])
     v = np.array([-float(r["projectile_velocity_z"]) for r in rows])
