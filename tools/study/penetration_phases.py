@@ -49,10 +49,10 @@ def velocity_at_depth(depth, v, target):
 
 def drag_at_velocity(t, v, mass, diameter, target, window):
     """sigma = -(m / A) dv/dt at v = target (Pa), or None if the run has no such stretch."""
-    above = np.nonzero(v <= target + window)[0]
-    if above.size == 0:
+    entered = np.nonzero(v <= target + window)[0]
+    if entered.size == 0:
         return None
-    start = above[0]
+    start = entered[0]
     below = np.nonzero(v[start:] < target - window)[0]
     if below.size == 0:
         return None
