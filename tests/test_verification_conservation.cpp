@@ -88,7 +88,7 @@ TEST(VerificationConservation, SphereIntoPlateWithFreeSlip) {
   const std::vector<double> free = check_conservation("sphere_into_plate.toml", kFreeSlip);
   EXPECT_GT(largest_difference(free, shared), 0.0);
   // Coulomb friction on the sliding (numerics.slip_friction): its work becomes heat, so the
-  // total stays exact (measured 4.2e-11), and it acts.
+  // total stays exact (measured 3.7e-11), and it acts.
   std::vector<std::string> friction = kFreeSlip;
   friction.emplace_back("numerics.slip_friction=0.2");
   const std::vector<double> rubbed = check_conservation("sphere_into_plate.toml", friction);

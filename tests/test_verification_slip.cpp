@@ -220,8 +220,9 @@ double sphere_drag(double cell_size, bool slip) {
 
 // The sphere's drag falls with the cells; part of that is the slip layer's dissipation, which
 // slip removes (docs/numerics.md, "Projectile slip"): measured C_D 0.678, 0.538 without and
-// 0.604, 0.515 with slip at 50, 25 um (11 % and 4.4 % lower; the change between the two sizes
-// 0.089 against 0.140). The bounds sit about halfway between those and no effect.
+// 0.585, 0.508 with slip at 50, 25 um (14 % and 5.6 % lower; the change between the two sizes
+// 0.077 against 0.140; with the node's own 2 x 2 interface normal before session 22, 0.604 and
+// 0.515). The bounds sit about halfway between the first of those and no effect.
 TEST(VerificationSlip, SphereDragIsLowerAndLessMeshDependent) {
   const double off50 = sphere_drag(50e-6, false), off25 = sphere_drag(25e-6, false);
   const double on50 = sphere_drag(50e-6, true), on25 = sphere_drag(25e-6, true);

@@ -37,6 +37,22 @@ SidePartial side_partial(const State& s, const Workspace& ws, std::size_t c) {
   return sp;
 }
 
+// Whether the sides at interior node (i, j) touch: its four cells hold less than kMaxVoidShare
+// of void by volume. Where void fills the cells around a node (a free surface, the rim of a
+// flattening projectile), the two sides there are slivers in no real contact, and sliding
+// charges their relative motion's work to masses too small to pay it (docs/numerics.md, "Free
+// slip", session 22).
+bool in_contact(const Mesh& m, const State& s, int i, int j) {
+  double vol = 0.0, empty = 0.0;
+  for (int b = -1; b <= 0; ++b)
+    for (int a = -1; a <= 0; ++a) {
+      const std::size_t c = m.cell(i + a, j + b);
+      vol += m.volume[c];
+      empty += m.volume[c] * s.mat[0].vf[c];
+    }
+  return empty < kMaxVoidShare * vol;
+}
+
 }  // namespace
 
 void free_slip_shares(const Problem& pb, const State& s, Workspace& ws) {
@@ -76,7 +92,7 @@ void free_slip_shares(const Problem& pb, const State& s, Workspace& ws) {
       const double chi = sp + st > 0.0 ? sp / (sp + st) : 0.0;
       double nx, ny;
       if (!interior_node(m, i, j) || chi < kMinSideShare || 1.0 - chi < kMinSideShare ||
-          !side_normal(m, ws.cell_fraction_p, i, j, nx, ny))
+          !side_normal(m, ws.cell_fraction_p, i, j, nx, ny) || !in_contact(m, s, i, j))
         continue;
       // Sliding node: each side's solids are strained with their own velocity.
       ws.slip_wp[n] = 1.0 - chi;

@@ -23,13 +23,16 @@
 // relative motion (sticking where that stops it); its work becomes heat on both sides by mass.
 //
 // Only interior nodes where each side holds at least kMinSideShare of the mass slide: a side
-// with a sliver of mass would take an acceleration F / m of no meaning.
+// with a sliver of mass would take an acceleration F / m of no meaning. Nor do nodes whose cells
+// are mostly void (kMaxVoidShare): there the sides are not in contact.
 #include "core/workspace.hpp"
 #include "setup/problem.hpp"
 
 namespace crater {
 
 inline constexpr double kMinSideShare = 0.02;
+// ... and where void fills less than this share of the node's four cells (the sides touch).
+inline constexpr double kMaxVoidShare = 0.9;
 
 // At the start of the step (the state's masses, which the Lagrange phase does not change): each
 // cell's side masses (ws.slip_cell_mass_p/t), each node's four cells' sums (slip_mass_p/t), the

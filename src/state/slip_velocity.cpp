@@ -20,16 +20,53 @@ void apply_slip_boundaries(const Mesh& m, const Boundaries& bc, std::vector<doub
   apply_node_boundaries(m, slip, du, dv);
 }
 
+namespace {
+
+// The gradient of a cell field at node (i, j) from its four cells (the 2 x 2 difference).
+void node_gradient(const Mesh& m, const std::vector<double>& f, int i, int j, double& gx,
+                   double& gy) {
+  const double sw = f[m.cell(i - 1, j - 1)], se = f[m.cell(i, j - 1)], nw = f[m.cell(i - 1, j)],
+               ne = f[m.cell(i, j)];
+  gx = ((se + ne) - (sw + nw)) / (m.width_x(i - 1) + m.width_x(i));
+  gy = ((nw + ne) - (sw + se)) / (m.width_y(j - 1) + m.width_y(j));
+}
+
+}  // namespace
+
 bool side_normal(const Mesh& m, const std::vector<double>& fraction, int i, int j, double& nx,
                  double& ny) {
-  const double sw = fraction[m.cell(i - 1, j - 1)], se = fraction[m.cell(i, j - 1)],
-               nw = fraction[m.cell(i - 1, j)], ne = fraction[m.cell(i, j)];
-  const double gx = ((se + ne) - (sw + nw)) / (m.width_x(i - 1) + m.width_x(i));
-  const double gy = ((nw + ne) - (sw + se)) / (m.width_y(j - 1) + m.width_y(j));
-  const double g = std::hypot(gx, gy);
+  double gx, gy;
+  node_gradient(m, fraction, i, j, gx, gy);
+  if (!(std::hypot(gx, gy) > 0.0)) return false;
+  // The direction from the node's gradient and its eight neighbours', weighted 4 / 2 / 1 (the
+  // 4 x 4 cells around the node). The node's own 2 x 2 gradient alone points along a diagonal
+  // wherever a single one of its cells holds the side, as at the edge of a sliver, whatever the
+  // surface's orientation: the tangent free slip slides along and the normal part the remap
+  // removes were off by up to 45 degrees there (docs/numerics.md, "Free slip", session 22).
+  // A neighbour beyond the mesh's edge is the mirror image of the one inside, so that on the
+  // axis the normal stays along it.
+  double sx = 0.0, sy = 0.0;
+  for (int b = -1; b <= 1; ++b)
+    for (int a = -1; a <= 1; ++a) {
+      int ii = i + a, jj = j + b;
+      double fx = 1.0, fy = 1.0;
+      if (ii < 0 || ii > m.nx) {
+        ii = ii < 0 ? -ii : 2 * m.nx - ii;
+        fx = -1.0;
+      }
+      if (jj < 0 || jj > m.ny) {
+        jj = jj < 0 ? -jj : 2 * m.ny - jj;
+        fy = -1.0;
+      }
+      const double w = (a == 0 ? 2.0 : 1.0) * (b == 0 ? 2.0 : 1.0);
+      node_gradient(m, fraction, ii, jj, gx, gy);
+      sx += w * fx * gx;
+      sy += w * fy * gy;
+    }
+  const double g = std::hypot(sx, sy);
   if (!(g > 0.0)) return false;
-  nx = gx / g;
-  ny = gy / g;
+  nx = sx / g;
+  ny = sy / g;
   return true;
 }
 

@@ -84,7 +84,8 @@ void apply_slip_boundaries(const Mesh& m, const Boundaries& bc, std::vector<doub
                            std::vector<double>& dv);
 
 // Unit normal (nx, ny) at node (i, j) of the projectile side's volume fraction `fraction`
-// (cell-sized), from its four cells; false where the fraction has no gradient there.
+// (cell-sized, one ghost layer filled): the gradient over the 4 x 4 cells around the node;
+// false where the node's own four cells give the fraction no gradient.
 bool side_normal(const Mesh& m, const std::vector<double>& fraction, int i, int j, double& nx,
                  double& ny);
 
