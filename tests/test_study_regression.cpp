@@ -207,6 +207,13 @@ TEST(StudyRegression, EppAt4500PassesTheDustAt12um) {
 // 3500 m/s is at 90 % of it: the fall to 75 % is still missing. At 12.5 um free slip gives 6.98,
 // 5.60 and 6.08 at 2000, 2685 and 3500 m/s (3500 at 87 %). It heads for the same limits as the
 // runs without slip: it changes the error, not the converged answer.
+//
+// Session 22: free slip's interface normal, the node's own 2 x 2 gradient, pointed along a
+// diagonal at sliver nodes; with the 4 x 4 one (state/slip_velocity.hpp side_normal) the PPD/d_p
+// at 25 um is 4.09, 5.87, 6.75, 6.88, 6.73, 5.68, 5.45, 5.60, 5.66 and 5.52 at the ten speeds
+// above: 3500 m/s at 82 % of the maximum (3000 m/s at 79 %). At 12.5 um, 7.59 and 5.96 at 2000
+// and 3500 m/s (79 %); the 2000 m/s series 5.62, 6.88, 7.59 at 50, 25, 12.5 um extrapolates to
+// about 8.5 d_p, which would put 3500 m/s at 65-71 %. The criterion still fails at 25 um.
 TEST(StudyRegression, DISABLED_PpdPeakBetween1700And2700AndFallBy3500At25um) {
   const fs::path base = scratch("peak");
   const std::vector<double> speeds = {1100, 1800, 2300, 2685, 3200, 3500};
@@ -220,10 +227,10 @@ TEST(StudyRegression, DISABLED_PpdPeakBetween1700And2700AndFallBy3500At25um) {
   fs::remove_all(base);
 }
 
-// With free slip (the session 16 note above), the PPD maximum lies in the band at 25 um:
-// 6.38 d_p at 2000 m/s against 5.42, 5.64 and 5.69 at 1500, 2685 and 3200 m/s. The margin, 13 %
-// to the next speed, is far above what a change of round-off moves (below 1 %). The crater
-// still widens with velocity (4.32, 5.02, 6.23, 6.83 d_p).
+// With free slip (the session 16 and 22 notes above), the PPD maximum lies in the band at
+// 25 um: 6.88 d_p at 2000 m/s against 5.87, 5.68 and 5.60 at 1500, 2685 and 3200 m/s (session
+// 22). The margin, 17 % to the next speed, is far above what a change of round-off moves (1-2 %
+// here). The crater still widens with velocity (4.22, 5.02, 6.23, 6.73 d_p).
 TEST(StudyRegression, PpdPeakBetween1700And2700At25umWithFreeSlip) {
   const fs::path base = scratch("peak_free_slip");
   const std::vector<double> speeds = {1500, 2000, 2685, 3200};
