@@ -211,9 +211,10 @@ TEST(StudyRegression, EppAt4500PassesTheDustAt12um) {
 // Session 22: free slip's interface normal, the node's own 2 x 2 gradient, pointed along a
 // diagonal at sliver nodes; with the 4 x 4 one (state/slip_velocity.hpp side_normal) the PPD/d_p
 // at 25 um is 4.09, 5.87, 6.75, 6.88, 6.73, 5.68, 5.45, 5.60, 5.66 and 5.52 at the ten speeds
-// above: 3500 m/s at 82 % of the maximum (3000 m/s at 79 %). At 12.5 um, 7.59 and 5.96 at 2000
-// and 3500 m/s (79 %); the 2000 m/s series 5.62, 6.88, 7.59 at 50, 25, 12.5 um extrapolates to
-// about 8.5 d_p, which would put 3500 m/s at 65-71 %. The criterion still fails at 25 um.
+// above: 3500 m/s at 82 % of the maximum (3000 m/s at 79 %). At 12.5 um, 7.59, 5.55 and 5.96 at
+// 2000, 3000 and 3500 m/s (73 and 79 %); the 2000 m/s series 5.62, 6.88, 7.59 at 50, 25, 12.5 um
+// extrapolates to about 8.5 d_p, which would put 3500 m/s at 65-71 %. The criterion still fails at
+// 25 um.
 TEST(StudyRegression, DISABLED_PpdPeakBetween1700And2700AndFallBy3500At25um) {
   const fs::path base = scratch("peak");
   const std::vector<double> speeds = {1100, 1800, 2300, 2685, 3200, 3500};
