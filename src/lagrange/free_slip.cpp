@@ -94,9 +94,12 @@ void free_slip_shares(const Problem& pb, const State& s, Workspace& ws) {
       if (!interior_node(m, i, j) || chi < kMinSideShare || 1.0 - chi < kMinSideShare ||
           !side_normal(m, ws.cell_fraction_p, i, j, nx, ny) || !in_contact(m, s, i, j))
         continue;
-      // Sliding node: each side's solids are strained with their own velocity.
+      // Sliding node: each side's solids are strained with their own velocity, and
+      // free_slip_accelerate slides them along the tangent of this normal.
       ws.slip_wp[n] = 1.0 - chi;
       ws.slip_wt[n] = -chi;
+      ws.slip_nx[n] = nx;
+      ws.slip_ny[n] = ny;
     }
 }
 
@@ -132,8 +135,7 @@ void free_slip_accelerate(const Problem& pb, State& s, double dt, Workspace& ws)
                     m.area_x[m.node(i, j)] * (px[2] - px[3]));
       fpy += 0.5 * (m.area_y[m.node(i - 1, j)] * (py[0] - py[2]) +
                     m.area_y[m.node(i, j)] * (py[1] - py[3]));
-      double nx, ny;
-      side_normal(m, ws.cell_fraction_p, i, j, nx, ny);
+      const double nx = ws.slip_nx[n], ny = ws.slip_ny[n];
       const double tx = -ny, ty = nx;
       const double fp_t = fpx * tx + fpy * ty, ft_t = (fx - fpx) * tx + (fy - fpy) * ty;
       const double d0 = s.slip_u[n] * tx + s.slip_v[n] * ty;
