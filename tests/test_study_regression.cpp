@@ -218,7 +218,7 @@ TEST(StudyRegression, EppAt4500PassesTheDustAt12um) {
 //
 // Session 24: at 50 um free slip gives 5.62 d_p at 2000 m/s and 94 and 97 % of it at 3000 and
 // 3500 m/s. The three sizes do not converge at one rate (the ratio of successive differences is
-// 0.38-0.67 at 1800-2300 m/s and above 1 at 2685, 3200 and 3500 m/s), so the 8.5 d_p limit and
+// 0.38-0.92 at 1500-2300 m/s and above 1 at 2685, 3200 and 3500 m/s), so the 8.5 d_p limit and
 // the 65-71 % are not established (docs/study.md, "Why R2", session 24).
 TEST(StudyRegression, DISABLED_PpdPeakBetween1700And2700AndFallBy3500At25um) {
   const fs::path base = scratch("peak");
