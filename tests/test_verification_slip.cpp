@@ -6,6 +6,7 @@
 //    included) conserved in a closed box with solids in mixed cells on the axis; bitwise the
 //    same with 1 and 2 threads; a restarted run ends bitwise identical.
 //  - sphere_into_fluid.toml: the drag of a nearly rigid sphere, with and without slip.
+//  - the study deck at 12.5 um with free slip: a nearly rigid sphere stays elastic.
 #include <gtest/gtest.h>
 #include <omp.h>
 
@@ -16,6 +17,7 @@
 
 #include "core/driver.hpp"
 #include "io/checkpoint.hpp"
+#include "setup/deck.hpp"
 #include "state/slip_velocity.hpp"
 #include "support/verification_support.hpp"
 
@@ -233,6 +235,49 @@ TEST(VerificationSlip, SphereDragIsLowerAndLessMeshDependent) {
   EXPECT_LT(on25, 0.98 * off25);
   EXPECT_LT(on50 - on25, 0.8 * (off50 - off25));
   EXPECT_GT(on25, 0.2);  // a drag, not a numerical artefact of no drag at all
+}
+
+// Free slip at the paper's 12.5 um (docs/numerics.md, "Free slip", session 25): a sphere that
+// cannot yield in earnest (EPP, Y = 30 GPa, no spall) into the study's graphite at 1500 m/s, in
+// a fine zone cut to 1 x 3.5 mm (the deck's is 2.5 x 4.75 mm) to keep the test near two
+// minutes. With each side's own tangential force at every sliding node, a graphite sliver
+// beside the equator ran ahead of the steel, the sliding reversed from node to node and
+// sheared the sphere: the pure steel cells above 1 % plastic strain held 2.4 % of its mass at
+// 2.4 us (the first, one cell of 3.4e-3, at 2.1 us). With the minority side's force per mass
+// taken over the 3 x 3 block they hold none. Mixed cells are left out: their strain traces
+// (5.7e-5 of the mass) come with the interface's remap, not the body's deformation. The bound
+// is under a third of that one cell. (The full deck's sphere still forms a band, later: from
+// 4 us, 3.2 % of the mass at 4.5 us, against 14 %.)
+TEST(VerificationSlip, FreeSlipKeepsANearlyRigidSphereElasticAt12_5um) {
+  const std::filesystem::path deck =
+      std::filesystem::path(CRATER_SOURCE_DIR) / "examples" / "steel_on_edm3.toml";
+  const Problem pb = load_deck(
+      deck,
+      {"mesh.cell_size=12.5e-6", "mesh.x.hi=1.0e-3", "mesh.x.extend_hi=2.0e-3", "mesh.y.lo=-3.0e-3",
+       "mesh.y.extend_lo=2.0e-3", "mesh.y.hi=0.5e-3", "mesh.y.extend_hi=0.5e-3", "time.end=2.4e-6",
+       "numerics.projectile_slip=true", "numerics.slip_acceleration=\"free\"",
+       "objects.projectile.speed=1500", "objects.projectile.material=\"steel_52100_epp\"",
+       "materials.steel_52100_epp.strength.yield=30e9",
+       "materials.steel_52100_epp.damage.spall_strength=1e12"});
+  Simulation sim(pb);
+  sim.run_to(pb.time.t_end, pb.time.max_steps);
+  const std::size_t steel = testing::material_named(pb, "steel_52100_epp");
+  const Mesh& m = sim.mesh();
+  const MaterialState& st = sim.state().mat[steel];
+  double mass = 0.0, strained = 0.0;
+  for (int j = 0; j < m.ny; ++j)
+    for (int i = 0; i < m.nx; ++i) {
+      const std::size_t c = m.cell(i, j);
+      const double mc = st.vf[c] * st.rho[c] * m.volume[c];
+      mass += mc;
+      if (st.vf[c] > 0.99 && st.eps_p[c] > 0.01) strained += mc;
+    }
+  std::printf(
+      "[verification] rigid sphere, free slip, 12.5 um, 2.4 us: %.3e of the mass in "
+      "pure cells above 1 %% plastic strain\n",
+      strained / mass);
+  EXPECT_GT(mass, 0.0);
+  EXPECT_LT(strained / mass, 1e-3);
 }
 
 }  // namespace

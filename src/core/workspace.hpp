@@ -43,11 +43,13 @@ struct Workspace {
   // numerics.slip_acceleration = "free" (lagrange/free_slip.hpp; empty otherwise), node-sized:
   // the four cells' side masses, the relative velocity at the start of the step, the weights
   // that give each side's solids their side's velocity (1 - chi and -chi at sliding nodes, 0
-  // elsewhere), the interface normal at the sliding nodes, and the work each side did on the
-  // relative motion this step; cell-sized: each cell's side masses at the start of the step.
+  // elsewhere), the interface normal at the sliding nodes, each side's force there, and the work
+  // each side did on the relative motion this step; cell-sized: each cell's side masses at the
+  // start of the step.
   bool free_slip = false;
   std::vector<double> slip_mass_p, slip_mass_t, slip_du0, slip_dv0, slip_wp, slip_wt;
   std::vector<double> slip_nx, slip_ny;
+  std::vector<double> slip_fpx, slip_fpy, slip_ftx, slip_fty;
   std::vector<double> slip_work_p, slip_work_t;
   std::vector<double> slip_cell_mass_p, slip_cell_mass_t;
 
@@ -133,8 +135,9 @@ struct Workspace {
   }
   void allocate_free_slip(const Mesh& mesh) {
     free_slip = true;
-    for (auto* a : {&slip_mass_p, &slip_mass_t, &slip_du0, &slip_dv0, &slip_wp, &slip_wt, &slip_nx,
-                    &slip_ny, &slip_work_p, &slip_work_t})
+    for (auto* a :
+         {&slip_mass_p, &slip_mass_t, &slip_du0, &slip_dv0, &slip_wp, &slip_wt, &slip_nx, &slip_ny,
+          &slip_fpx, &slip_fpy, &slip_ftx, &slip_fty, &slip_work_p, &slip_work_t})
       a->assign(mesh.node_count(), 0.0);
     for (auto* a : {&slip_cell_mass_p, &slip_cell_mass_t}) a->assign(mesh.cell_count(), 0.0);
   }

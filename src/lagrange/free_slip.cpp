@@ -105,14 +105,13 @@ void free_slip_shares(const Problem& pb, const State& s, Workspace& ws) {
 
 void free_slip_accelerate(const Problem& pb, State& s, double dt, Workspace& ws) {
   const Mesh& m = pb.mesh;
+  // Each side's force at the sliding nodes.
 #pragma omp parallel for schedule(static)
   for (int j = 1; j < m.ny; ++j)
     for (int i = 1; i < m.nx; ++i) {
       const std::size_t n = m.node(i, j);
       if (ws.slip_wp[n] == 0.0) continue;
-      const double chi = -ws.slip_wt[n];
       const double mass = ws.node_mass[n];
-      const double mp = chi * mass, mt = mass - mp;
       // The node's whole force, from the velocity accelerate gave it (u1 = u + dt F / m).
       const double fx = mass * (ws.u1[n] - s.u[n]) / dt, fy = mass * (ws.v1[n] - s.v[n]) / dt;
       // The projectile side's: the same corner forces (accelerate) of its partial stresses.
@@ -135,9 +134,50 @@ void free_slip_accelerate(const Problem& pb, State& s, double dt, Workspace& ws)
                     m.area_x[m.node(i, j)] * (px[2] - px[3]));
       fpy += 0.5 * (m.area_y[m.node(i - 1, j)] * (py[0] - py[2]) +
                     m.area_y[m.node(i, j)] * (py[1] - py[3]));
+      ws.slip_fpx[n] = fpx;
+      ws.slip_fpy[n] = fpy;
+      ws.slip_ftx[n] = fx - fpx;
+      ws.slip_fty[n] = fy - fpy;
+    }
+    // The tangential update, from the forces of this node and its sliding neighbours.
+#pragma omp parallel for schedule(static)
+  for (int j = 1; j < m.ny; ++j)
+    for (int i = 1; i < m.nx; ++i) {
+      const std::size_t n = m.node(i, j);
+      if (ws.slip_wp[n] == 0.0) continue;
+      const double chi = -ws.slip_wt[n];
+      const double mass = ws.node_mass[n];
+      const double mp = chi * mass, mt = mass - mp;
+      const double fpx = ws.slip_fpx[n], fpy = ws.slip_fpy[n];
+      const double fx = fpx + ws.slip_ftx[n], fy = fpy + ws.slip_fty[n];
       const double nx = ws.slip_nx[n], ny = ws.slip_ny[n];
       const double tx = -ny, ty = nx;
-      const double fp_t = fpx * tx + fpy * ty, ft_t = (fx - fpx) * tx + (fy - fpy) * ty;
+      // Each side's tangential force. The side with the smaller share of the node (the
+      // minority) takes its force per mass over the sliding nodes of the 3 x 3 block instead of
+      // its own: its own is the gradient of its partial stresses over the few cells it holds,
+      // into which the large pressure gradient across the interface leaks, divided by a small
+      // mass. At 12.5 um that drove a 20 % graphite sliver beside the equator of a rigid
+      // sphere to -1480 m/s against the steel's -790, reversed its sliding within 0.05 us, and
+      // sheared the sphere (docs/numerics.md, "Free slip", session 25). The majority side keeps
+      // its own force: averaging it too shears the rigid sphere at 25 um.
+      double fp_t = fpx * tx + fpy * ty, ft_t = ws.slip_ftx[n] * tx + ws.slip_fty[n] * ty;
+      if (chi != 0.5) {
+        const bool projectile_minor = chi < 0.5;
+        double force = 0.0, side_mass = 0.0;
+        for (int b = -1; b <= 1; ++b)
+          for (int a = -1; a <= 1; ++a) {
+            const std::size_t k = m.node(i + a, j + b);
+            if (ws.slip_wp[k] == 0.0) continue;
+            const double share = projectile_minor ? -ws.slip_wt[k] : ws.slip_wp[k];
+            force += projectile_minor ? ws.slip_fpx[k] * tx + ws.slip_fpy[k] * ty
+                                      : ws.slip_ftx[k] * tx + ws.slip_fty[k] * ty;
+            side_mass += share * ws.node_mass[k];
+          }
+        if (projectile_minor)
+          fp_t = mp * force / side_mass;
+        else
+          ft_t = mt * force / side_mass;
+      }
       const double d0 = s.slip_u[n] * tx + s.slip_v[n] * ty;
       const double d0n = s.slip_u[n] * nx + s.slip_v[n] * ny;
       const double d_free = d0 + dt * (fp_t / mp - ft_t / mt);

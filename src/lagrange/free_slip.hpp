@@ -11,7 +11,11 @@
 //         vf_k p_k, its volume share of q, vf_k S_k), F_t = F - F_p,
 //   du += dt [(F_p / m_p - F_t / m_t) . t] t,   t the interface tangent (the side fraction's
 //         normal rotated), so the normal motion stays shared (contact) and the mean velocity,
-//         u += dt F / m, is unchanged: momentum is conserved as before.
+//         u += dt F / m, is unchanged: momentum is conserved as before. The side with the
+//         smaller share of the node takes, in place of its own F . t / m, the sum of its F . t
+//         over the sliding nodes of the node's 3 x 3 block over the sum of its masses there
+//         (session 25: a sliver's own force/mass is ill-conditioned and reversed the sliding
+//         beside a rigid sphere's equator at 12.5 um).
 // The projectile side's solids are strained by their side's velocity u + (1 - chi) du and the
 // other side's by u - chi du (stress_update.cpp), and the work each side's stresses do on the
 // relative motion, dt (1 - chi) du_mid F_p.t and -dt chi du_mid F_t.t, which is the change of
