@@ -234,12 +234,13 @@ TEST(StudyRegression, DISABLED_PpdPeakBetween1700And2700AndFallBy3500At25um) {
 }
 
 // With free slip (the session 16 and 22 notes above), the PPD maximum lies in the band at
-// 25 um: 6.88 d_p at 2000 m/s against 5.87, 5.68 and 5.60 at 1500, 2685 and 3200 m/s (session
-// 22). The margin, 17 % to the next speed, is far above what a change of round-off moves (1-2 %
-// here). The crater still widens with velocity (4.22, 5.02, 6.23, 6.63, 6.73, 7.42 d_p). The fall
-// the 4 x 4 interface normal brought: 3000 and 3500 m/s at 79 and 82 % of the maximum (87 and
-// 92 % with the node's own 2 x 2 normal, session 18); the bounds, 83 and 86 %, leave twice the
-// round-off's reach and fail the old normal.
+// 25 um: 6.92 d_p at 2000 m/s against 5.86, 5.61 and 5.66 at 1500, 2685 and 3200 m/s (session
+// 25's code; session 22's 6.88, 5.87, 5.68, 5.60). The margin, 18 % to the next speed, is far
+// above what a change of round-off moves (1-2 % here). The crater still widens with velocity
+// (4.20, 4.83, 6.23, 6.62, 6.93, 7.23 d_p). The fall the 4 x 4 interface normal brought: 3000
+// and 3500 m/s at 78 and 81 % of the maximum (79 and 82 % in session 22; 87 and 92 % with the
+// node's own 2 x 2 normal, session 18); the bounds, 83 and 86 %, leave twice the round-off's
+// reach and fail the old normal.
 TEST(StudyRegression, PpdPeakBetween1700And2700At25umWithFreeSlip) {
   const fs::path base = scratch("peak_free_slip");
   const std::vector<double> speeds = {1500, 2000, 2685, 3000, 3200, 3500};
