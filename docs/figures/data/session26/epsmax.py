@@ -1,10 +1,12 @@
-# Where the projectile's largest plastic strain sits in a run's final snapshot (cells with steel >= 0.5)
+# Where the projectile's largest plastic strain sits in a run's last snapshot (cells where its fraction >= 0.5).
+# usage: /usr/bin/python3 epsmax.py RUN_DIR [MATERIAL]   (MATERIAL: the projectile's, default steel_52100_jc)
 import sys, glob, h5py, numpy as np
 run = sys.argv[1]
+mat = sys.argv[2] if len(sys.argv) > 2 else 'steel_52100_jc'
 f = sorted(glob.glob(run + '/snapshots/*.h5'))[-1]
 h = h5py.File(f)
-vf = h['volume_fraction_steel_52100_jc'][...]; ep = h['plastic_strain_steel_52100_jc'][...]
-dm = h['damage_steel_52100_jc'][...]; rho = h['density_steel_52100_jc'][...]
+vf = h['volume_fraction_' + mat][...]; ep = h['plastic_strain_' + mat][...]
+dm = h['damage_' + mat][...]; rho = h['density_' + mat][...]
 r = h['r_nodes'][...]; z = h['z_nodes'][...]
 print('shape', vf.shape, 'r', r.shape, 'z', z.shape)
 pres = vf >= 0.5
