@@ -247,7 +247,7 @@ TEST(VerificationSlip, SphereDragIsLowerAndLessMeshDependent) {
 // taken over the 3 x 3 block they hold none. Mixed cells are left out: their strain traces
 // (5.7e-5 of the mass) come with the interface's remap, not the body's deformation. The bound
 // is under a third of that one cell. (The full deck's sphere still forms a band, later: from
-// 4 us, 3.2 % of the mass at 4.5 us, against 14 %.)
+// 3.7 us, 3.4 % of the mass at 4.5 us, against 14 %.)
 TEST(VerificationSlip, FreeSlipKeepsANearlyRigidSphereElasticAt12_5um) {
   const std::filesystem::path deck =
       std::filesystem::path(CRATER_SOURCE_DIR) / "examples" / "steel_on_edm3.toml";
@@ -259,11 +259,10 @@ TEST(VerificationSlip, FreeSlipKeepsANearlyRigidSphereElasticAt12_5um) {
        "objects.projectile.speed=1500", "objects.projectile.material=\"steel_52100_epp\"",
        "materials.steel_52100_epp.strength.yield=30e9",
        "materials.steel_52100_epp.damage.spall_strength=1e12"});
-  Simulation sim(pb);
-  sim.run_to(pb.time.t_end, pb.time.max_steps);
+  const std::unique_ptr<Simulation> sim = testing::run_to_end(pb);
   const std::size_t steel = testing::material_named(pb, "steel_52100_epp");
-  const Mesh& m = sim.mesh();
-  const MaterialState& st = sim.state().mat[steel];
+  const Mesh& m = sim->mesh();
+  const MaterialState& st = sim->state().mat[steel];
   double mass = 0.0, strained = 0.0;
   for (int j = 0; j < m.ny; ++j)
     for (int i = 0; i < m.nx; ++i) {
