@@ -7,6 +7,8 @@
 //   1700 and 2700 m/s and falls below 75 % of its peak by 3500 m/s; with a 6 GPa spall strength the
 //   projectile is not damaged at or below 2685 m/s and fails at and above 3200 m/s; the crater
 //   diameter does not decrease with velocity; a lower P_l gives a larger crater.
+// The fall is asserted with free slip at 25 um, for the JC default's reach (83 and 86 % bounds)
+// and, below 75 % by 3200 m/s, for the paper's EPP steel.
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -220,6 +222,11 @@ TEST(StudyRegression, EppAt4500PassesTheDustAt12um) {
 // 3500 m/s. The three sizes do not converge at one rate (the ratio of successive differences is
 // 0.38-0.92 at 1500-2300 m/s and above 1 at 2685, 3200 and 3500 m/s), so the 8.5 d_p limit and
 // the 65-71 % are not established (docs/study.md, "Why R2", session 24).
+//
+// Session 27: the paper's EPP steel with free slip reaches the fall (the EPP test below: 68 % of
+// its maximum at 3200 m/s at 25 um, and 71 % at 3500 m/s at 12.5 um). What keeps the JC
+// default from it is the reconstructed JC's R1: its sphere yields at 2000 m/s and its PPD there is
+// 8 % below EPP's at 25 um, where the paper has the two steels alike.
 TEST(StudyRegression, DISABLED_PpdPeakBetween1700And2700AndFallBy3500At25um) {
   const fs::path base = scratch("peak");
   const std::vector<double> speeds = {1100, 1800, 2300, 2685, 3200, 3500};
@@ -257,6 +264,49 @@ TEST(StudyRegression, PpdPeakBetween1700And2700At25umWithFreeSlip) {
     EXPECT_GE(s.diam[k], s.diam[k - 1] - 0.05) << speeds[k] << " m/s";  // one 25 um cell
   EXPECT_LT(s.ppd[3], 0.83 * s.ppd[peak]);                              // 3000 m/s
   EXPECT_LT(s.ppd[5], 0.86 * s.ppd[peak]);                              // 3500 m/s
+  fs::remove_all(base);
+}
+
+// The paper's EPP steel (Y_st = 3 GPa and Sigma_st = 6 GPa, both the paper's values; no
+// reconstructed steel parameter) with free slip at 25 um: the PPD peaks in the issue's band and
+// falls strongly through R2, below 75 % of the peak by 3200 m/s. Session 27 (code of 62e5319):
+// PPD/d_p 5.96, 7.53, 7.81, 7.11, 5.64, 5.33, 5.91 at 1500, 2000, 2300, 2685, 3000, 3200,
+// 3500 m/s, that is 76, 96, 100, 91, 72, 68 and 76 % of the maximum; crater D/d_p 4.12, 4.72,
+// 5.12, 5.82, 6.33, 6.93, 7.23.
+// - "Below 75 % of the peak by 3500 m/s" holds read as "at some speed up to 3500 m/s", with a
+//   margin of 7 points (a change of round-off moves a PPD here by 1-2 %). It does not hold at
+//   3500 m/s itself (76 %): there the sphere fails (from 0.12 us; 20 % of its mass damaged), its
+//   failed rim strips off along the channel wall by 1 us, and the body left goes 0.6 d_p deeper
+//   than at 3200 m/s, the R3 overestimate the paper ascribes to 2D simulations. The bound at
+//   3500 m/s, 85 %, only guards that level.
+// - The fall is not monotone in detail: 2500 m/s (not run here) gives 6.55 d_p, below 2685 m/s,
+//   where a lip extruded at the sphere's rear shoulder from 1 us widens it to 1.57 d_p.
+// - Failure: the EPP sphere is intact through 3200 m/s at 25 um (0.4 % of its mass damaged in
+//   cells below the presence threshold), so it misses the JC test's "fails at 3200 m/s".
+// - At the paper's 12.5 um the same deck gives 6.54, 8.08, 8.37, 6.99, 6.16, 5.62 and 5.97 d_p
+//   at the seven speeds: 3500 m/s at 71 % of the maximum, issue #5's fall read at 3500 m/s
+//   itself. It fails from 3200 m/s there, and is flagged failed at 2000 and 2300 m/s on traces at
+//   the sphere's rear (at most 0.24 and 0.34 % of the mass). Those runs take 560-905 s each on
+//   one core, too long for the CI (docs/study.md, "Why R2", session 27).
+TEST(StudyRegression, EppPpdPeaksInBandAndFallsBelow75PercentBy3200At25umWithFreeSlip) {
+  const fs::path base = scratch("epp_r2");
+  const std::vector<double> speeds = {1500, 2000, 2300, 2685, 3000, 3200, 3500};
+  const SpeedSweep s = speed_sweep(base / "speed", speeds,
+                                   "--set mesh.cell_size=25e-6 --set time.end=4.5e-6 "
+                                   "--set objects.projectile.material=steel_52100_epp "
+                                   "--set numerics.projectile_slip=true "
+                                   "--set 'numerics.slip_acceleration=\"free\"'");
+  ASSERT_EQ(s.ppd.size(), speeds.size());
+  const auto peak = std::max_element(s.ppd.begin(), s.ppd.end()) - s.ppd.begin();
+  EXPECT_GE(speeds[peak], 1700.0);
+  EXPECT_LE(speeds[peak], 2700.0);
+  EXPECT_LT(s.ppd[0], 0.9 * s.ppd[peak]);   // R1 rises: 1500 m/s at 76 %
+  EXPECT_LT(s.ppd[5], 0.75 * s.ppd[peak]);  // 3200 m/s
+  EXPECT_LT(s.ppd[6], 0.85 * s.ppd[peak]);  // 3500 m/s
+  for (std::size_t k = 0; k + 1 < speeds.size(); ++k) EXPECT_FALSE(s.failed[k]) << speeds[k];
+  EXPECT_TRUE(s.failed[6]);
+  for (std::size_t k = 1; k < speeds.size(); ++k)
+    EXPECT_GE(s.diam[k], s.diam[k - 1] - 0.05) << speeds[k] << " m/s";  // one 25 um cell
   fs::remove_all(base);
 }
 
