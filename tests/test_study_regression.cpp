@@ -110,6 +110,16 @@ SpeedSweep speed_sweep(const fs::path& dir, const std::vector<double>& speeds,
   return out;
 }
 
+// Index of the deepest PPD of a sweep (its speeds in ascending order).
+std::size_t peak_index(const SpeedSweep& s) {
+  return static_cast<std::size_t>(std::max_element(s.ppd.begin(), s.ppd.end()) - s.ppd.begin());
+}
+
+// The R2 runs with free slip (lagrange/free_slip.hpp): 25 um cells to 4.5 us.
+const std::string kFreeSlip25um =
+    "--set mesh.cell_size=25e-6 --set time.end=4.5e-6 --set numerics.projectile_slip=true "
+    "--set 'numerics.slip_acceleration=\"free\"'";
+
 fs::path scratch(const std::string& name) {
   const fs::path base =
       fs::temp_directory_path() / ("crater_study_" + name + "_" + std::to_string(getpid()));
@@ -233,7 +243,7 @@ TEST(StudyRegression, DISABLED_PpdPeakBetween1700And2700AndFallBy3500At25um) {
   const SpeedSweep s =
       speed_sweep(base / "speed", speeds, "--set mesh.cell_size=25e-6 --set time.end=4.5e-6");
   ASSERT_EQ(s.ppd.size(), speeds.size());
-  const auto peak = std::max_element(s.ppd.begin(), s.ppd.end()) - s.ppd.begin();
+  const std::size_t peak = peak_index(s);
   EXPECT_GE(speeds[peak], 1700.0);
   EXPECT_LE(speeds[peak], 2700.0);
   EXPECT_LT(s.ppd[5], 0.75 * s.ppd[peak]);
@@ -251,12 +261,9 @@ TEST(StudyRegression, DISABLED_PpdPeakBetween1700And2700AndFallBy3500At25um) {
 TEST(StudyRegression, PpdPeakBetween1700And2700At25umWithFreeSlip) {
   const fs::path base = scratch("peak_free_slip");
   const std::vector<double> speeds = {1500, 2000, 2685, 3000, 3200, 3500};
-  const SpeedSweep s = speed_sweep(base / "speed", speeds,
-                                   "--set mesh.cell_size=25e-6 --set time.end=4.5e-6 "
-                                   "--set numerics.projectile_slip=true "
-                                   "--set 'numerics.slip_acceleration=\"free\"'");
+  const SpeedSweep s = speed_sweep(base / "speed", speeds, kFreeSlip25um);
   ASSERT_EQ(s.ppd.size(), speeds.size());
-  const auto peak = std::max_element(s.ppd.begin(), s.ppd.end()) - s.ppd.begin();
+  const std::size_t peak = peak_index(s);
   EXPECT_GE(speeds[peak], 1700.0);
   EXPECT_LE(speeds[peak], 2700.0);
   EXPECT_GT(s.ppd[0], 0.0);
@@ -291,13 +298,10 @@ TEST(StudyRegression, PpdPeakBetween1700And2700At25umWithFreeSlip) {
 TEST(StudyRegression, EppPpdPeaksInBandAndFallsBelow75PercentBy3200At25umWithFreeSlip) {
   const fs::path base = scratch("epp_r2");
   const std::vector<double> speeds = {1500, 2000, 2300, 2685, 3000, 3200, 3500};
-  const SpeedSweep s = speed_sweep(base / "speed", speeds,
-                                   "--set mesh.cell_size=25e-6 --set time.end=4.5e-6 "
-                                   "--set objects.projectile.material=steel_52100_epp "
-                                   "--set numerics.projectile_slip=true "
-                                   "--set 'numerics.slip_acceleration=\"free\"'");
+  const SpeedSweep s = speed_sweep(
+      base / "speed", speeds, kFreeSlip25um + " --set objects.projectile.material=steel_52100_epp");
   ASSERT_EQ(s.ppd.size(), speeds.size());
-  const auto peak = std::max_element(s.ppd.begin(), s.ppd.end()) - s.ppd.begin();
+  const std::size_t peak = peak_index(s);
   EXPECT_GE(speeds[peak], 1700.0);
   EXPECT_LE(speeds[peak], 2700.0);
   EXPECT_LT(s.ppd[0], 0.9 * s.ppd[peak]);   // R1 rises: 1500 m/s at 76 %
