@@ -122,6 +122,25 @@ TEST(VolumeShare, OpeningCellRelievesCompressionThenStretchesTensionAlongTheInte
   EXPECT_NEAR(small[2], 0.0, kTol);
 }
 
+// The study's graphite trace (12.5 um, free slip, 2000 m/s, 0.49 us): fraction 3.2e-9 in a cell
+// of steel and void, at a half-step pressure 2.4e6 times its modulus, so the linearised relief
+// V_m p / K asked for 2.4e6 times its volume and took the whole opening. Scaled here: fraction
+// 1e-3, p = 2, K = 1e-3 (relief 2 000 V_m), beside steel at zero pressure. Opening by 0.01:
+// the trace takes its own volume, 1e-3, and the void the rest; the steel (not in tension, no
+// stretch) none.
+TEST(VolumeShare, OpeningCellRelievesCompressionByAtMostTheMaterialsVolume) {
+  const Cell cell({0.5, 0.5 - 1e-3, 1e-3}, {0.0, 100.0, 1e-3}, {0.0, 0.0, 2.0});
+  const auto dv = cell.share(0.01);
+  EXPECT_NEAR(dv[2], 1e-3, kTol);
+  EXPECT_NEAR(dv[1], 0.0, kTol);
+  EXPECT_NEAR(dv[0], 0.009, kTol);
+  // A relief within the limit is the linearised one: K = 1e4 gives 1e-3 x 2 / 1e4 = 2e-7.
+  const Cell stiff({0.5, 0.5 - 1e-3, 1e-3}, {0.0, 100.0, 1e4}, {0.0, 0.0, 2.0});
+  const auto ds = stiff.share(0.01);
+  EXPECT_NEAR(ds[2], 2e-7, kTol);
+  EXPECT_NEAR(ds[0], 0.01 - 2e-7, kTol);
+}
+
 TEST(VolumeShare, AllVoidCellGivesEverythingToVoid) {
   const Cell cell({1.0, 0.0}, {0.0, 100.0}, {0.0, 0.0});
   const auto dv = cell.share(0.3);

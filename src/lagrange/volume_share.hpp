@@ -88,13 +88,19 @@ inline void limit_compression(const CellShare& cs, const State& s, std::size_t c
   }
 }
 
+// Rule 1 below relieves a compressed material as the cell opens by at most its own volume: the
+// linearised relief V_m p / K exceeds that only where p > K, which no physical state the study
+// meets has (steel at 113 GPa on its Hugoniot: p / K < 0.4; an ideal gas: 1 / gamma).
+constexpr double kMaxRelief = 1.0;
+
 // Volume change dvm[m] of each material (index 0 = void) for a cell volume change dV, given the
 // materials' pressures p_of(m). Without void: by compressibility. With void:
 //  1. a material whose pressure works with the change (compressed as the cell opens, in tension
 //     as it closes) takes it first, up to the change that brings it to zero pressure (linearised:
-//     V_m |p_m| / K_m, closing at most kMaxCompression V_m); so it does the p dV work its nodes
-//     receive. (Left to the void, that work came out of its internal energy at constant density: a
-//     sliver in tension next to closing void cooled into ever more tension until it failed.)
+//     V_m |p_m| / K_m, closing at most kMaxCompression V_m, opening at most kMaxRelief V_m); so
+//     it does the p dV work its nodes receive. (Left to the void, that work came out of its
+//     internal energy at constant density: a sliver in tension next to closing void cooled into
+//     ever more tension until it failed.)
 //  2. of what is left of an opening, each material in tension (p < 0) takes its volume times
 //     `stretch`, the cell's relative volume change along the interface (in RZ the hoop part
 //     u dt / r, which no interface orientation can give to the void; 0 in XY), so a stretched
@@ -127,6 +133,12 @@ inline void share_volume(const CellShare& cs, const State& s, std::size_t c, std
         // its density, c^2 = 2.1e3 m^2/s^2 at -6 GPa, asked for 700 times its volume and turned
         // inside out (study deck, 25 um, free slip, 3500 m/s, 3.4 us).
         if (dV < 0.0) dvm[m] = std::min(dvm[m], kMaxCompression * s.mat[m].vf[c] * V);
+        // Opening, no more than kMaxRelief of its volume: a graphite trace (fraction 3e-9) in a
+        // steel and void cell, at a half-step pressure of 2e13 Pa with a modulus 2e6 times below
+        // it, took the whole opening, 2e6 times its volume, and its p dV of work, handed to the
+        // steel by the work mismatch (share_work), gave the steel 1.1 GJ/kg in one step, which
+        // tore the projectile's rear (study deck, 12.5 um, free slip, 2000 m/s, 0.49 us).
+        if (dV > 0.0) dvm[m] = std::min(dvm[m], kMaxRelief * s.mat[m].vf[c] * V);
         want += dvm[m];
       }
     }
