@@ -293,8 +293,10 @@ TEST(StudyRegression, PpdPeakBetween1700And2700At25umWithFreeSlip) {
 // - At the paper's 12.5 um the same deck gives 6.54, 8.08, 8.37, 6.99, 6.16, 5.62 and 5.97 d_p
 //   at the seven speeds: 3500 m/s at 71 % of the maximum, issue #5's fall read at 3500 m/s
 //   itself. It fails from 3200 m/s there, and is flagged failed at 2000 and 2300 m/s on traces at
-//   the sphere's rear (at most 0.24 and 0.34 % of the mass). Those runs take 560-905 s each on
-//   one core, too long for the CI (docs/study.md, "Why R2", session 27).
+//   the sphere's rear (at most 0.24 and 0.34 % of the mass; session 28: at 2000 m/s a graphite
+//   trace's volume share, fixed in d51de63, after which that run is intact at 8.09 d_p). Those
+//   runs take 530-905 s each on one core, too long for the CI (docs/study.md, "Why R2",
+//   sessions 27 and 28).
 TEST(StudyRegression, EppPpdPeaksInBandAndFallsBelow75PercentBy3200At25umWithFreeSlip) {
   const fs::path base = scratch("epp_r2");
   const std::vector<double> speeds = {1500, 2000, 2300, 2685, 3000, 3200, 3500};
