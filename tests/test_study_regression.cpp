@@ -175,8 +175,9 @@ TEST(StudyRegression, ProjectileFailureThresholdAt25um) {
   for (std::size_t k = 0; k < speeds.size(); ++k)
     EXPECT_EQ(s.failed[k], speeds[k] >= 3200.0) << speeds[k] << " m/s";
   // Failed steel stays failed (materials/damage/spall.hpp: a partly failed cell breaks at
-  // (1 - D) Sigma_st): at 3500 m/s 3.6 % of the projectile's mass is failed at 1.5 us, of 7.9 %
-  // at the peak. With Sigma_st whatever D (before session 12) the remap healed it to 5e-8.
+  // (1 - D) Sigma_st): at 3500 m/s 1.6 % of the projectile's mass is failed at 1.5 us, of 7.8 %
+  // at the peak (session 28; 3.6 % in session 12's code). With Sigma_st whatever D (before
+  // session 12) the remap healed it to 5e-8.
   EXPECT_GT(s.damaged[3], 0.01) << "3500 m/s: failed mass fraction at 1.5 us";
   fs::remove_all(base);
 }
@@ -293,8 +294,8 @@ TEST(StudyRegression, PpdPeakBetween1700And2700At25umWithFreeSlip) {
 // - At the paper's 12.5 um the same deck gives 6.54, 8.08, 8.37, 6.99, 6.16, 5.62 and 5.97 d_p
 //   at the seven speeds: 3500 m/s at 71 % of the maximum, issue #5's fall read at 3500 m/s
 //   itself. It fails from 3200 m/s there, and is flagged failed at 2000 and 2300 m/s on traces at
-//   the sphere's rear (at most 0.24 and 0.34 % of the mass; session 28: at 2000 m/s a graphite
-//   trace's volume share, fixed in d51de63, after which that run is intact at 8.09 d_p). Those
+//   the sphere's rear (at most 0.24 and 0.34 % of the mass; session 28: the 2000 m/s one is gone
+//   with d51de63's cap on a graphite trace's volume share, traced in a JC run; 8.09 d_p). Those
 //   runs take 530-905 s each on one core, too long for the CI (docs/study.md, "Why R2",
 //   sessions 27 and 28).
 TEST(StudyRegression, EppPpdPeaksInBandAndFallsBelow75PercentBy3200At25umWithFreeSlip) {
