@@ -176,7 +176,7 @@ TEST(StudyRegression, ProjectileFailureThresholdAt25um) {
     EXPECT_EQ(s.failed[k], speeds[k] >= 3200.0) << speeds[k] << " m/s";
   // Failed steel stays failed (materials/damage/spall.hpp: a partly failed cell breaks at
   // (1 - D) Sigma_st): at 3500 m/s 1.6 % of the projectile's mass is failed at 1.5 us, of 7.8 %
-  // at the peak (session 28; 3.6 % in session 12's code). With Sigma_st whatever D (before
+  // at the peak (session 28; an earlier code gave 3.6 %). With Sigma_st whatever D (before
   // session 12) the remap healed it to 5e-8.
   EXPECT_GT(s.damaged[3], 0.01) << "3500 m/s: failed mass fraction at 1.5 us";
   fs::remove_all(base);
